@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.21)
+project(texmap LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(TEXMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(TEXMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+# Debian's OpenImageIO CMake config names a missing OpenCV include folder; its .pc file is clean.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+include(GoogleTest)
+enable_testing()
+
+# Warnings are errors on our own code only (set per target, never on glad).
+set(TEXMAP_WARNINGS -Wall -Wextra -Werror)
+
+# glad 2 from Debian's python3-glad, generated offline into the build tree.
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND glad --quiet --reproducible --out-path ${GLAD_DIR}
+          --api gl:core=3.3
+          --extensions GL_ARB_texture_filter_anisotropic,GL_EXT_texture_filter_anisotropic,GL_KHR_debug
+          c
+  COMMENT "Generating the GL 3.3 core loader with glad")
+add_library(glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(glad SYSTEM PUBLIC ${GLAD_DIR}/include)
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(framework)
+add_subdirectory(labs)
+add_subdirectory(autograder)
+
+add_executable(texmap framework/cli/main.cpp framework/cli/verbs_framework.cpp ${TEXMAP_LAB_SOURCES})
+target_compile_options(texmap PRIVATE ${TEXMAP_WARNINGS})
+target_link_libraries(texmap PRIVATE texmap_autograder texmap_labs texmap_framework CLI11::CLI11)

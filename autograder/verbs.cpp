@@ -1,0 +1,7 @@
+#include "verbs.h"
+
+namespace texmap {
+
+void addGraderVerbs(CLI::App&, Verbs&) {}
+
+}  // namespace texmap

@@ -1,0 +1,158 @@
+// The framework's verbs: info, render, bench-context.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "context.h"
+#include "error.h"
+#include "image.h"
+#include "lab.h"
+#include "renderer.h"
+#include "verbs.h"
+
+namespace texmap {
+
+// SCENE may be a path, or a scene name inside the lab's scenes/ folder.
+std::string resolveScene(const Lab* lab, const std::string& scene) {
+    namespace fs = std::filesystem;
+    if (fs::is_regular_file(scene) || !lab) return scene;
+    for (const std::string& candidate : {lab->folder() + "/scenes/" + scene,
+                                         lab->folder() + "/scenes/" + scene + ".toml"})
+        if (fs::is_regular_file(candidate)) return candidate;
+    throw Error(where(scene) + "no such scene (nor in " + lab->folder() + "/scenes/)");
+}
+
+static int info() {
+    for (Backend b : {Backend::OSMesa, Backend::EGL}) {
+        BackendReport r = probeBackend(b);
+        if (r.available)
+            std::printf("%-7s available  GL %s | %s | max anisotropy %.0f\n", backendName(b),
+                        r.info.version.c_str(), r.info.renderer.c_str(), r.info.maxAnisotropy);
+        else
+            std::printf("%-7s unavailable: %s\n", backendName(b), r.whyNot.c_str());
+    }
+    std::printf("labs:");
+    for (const Lab& lab : allLabs()) std::printf(" %s", lab.id.c_str());
+    std::printf("\nroot: %s\n", projectRoot().c_str());
+    return 0;
+}
+
+struct RenderOptions {
+    std::vector<std::string> args;  // [LAB] SCENE
+    std::string out, shaders, backend = "auto";
+    bool solution = false;
+    int step = -1;
+};
+
+static int render(const RenderOptions& o) {
+    const Lab* lab = o.args.size() == 2 ? &findLab(o.args[0]) : nullptr;
+    std::string path = resolveScene(lab, o.args.back());
+    Scene scene = loadScene(path);
+    if (!lab) {
+        if (scene.lab.empty()) throw Error(where(path) + "the scene names no lab: give one, as in `texmap render LAB SCENE`");
+        lab = &findLab(scene.lab);
+    }
+    int step = o.step >= 0 ? o.step : (scene.step ? scene.step : lab->lastStep());
+    if (step < 1 || step > lab->lastStep())
+        throw Error("step " + std::to_string(step) + " out of range: lab " + lab->id + " has steps 1 to " +
+                    std::to_string(lab->lastStep()));
+    auto context = createHeadless(parseBackend(o.backend));
+    Program program = loadProgram(lab->programFiles(shaderDir(*lab, o.solution, o.shaders)));
+    OIIO::ImageBuf image = renderScene(scene, *lab, program, step);
+    long bad = scene.format == ColorFormat::RGBA32F ? countNonFinite(image) : 0;
+    saveImage(image, o.out);
+    std::printf("%s: %dx%d, lab %s step %d, %s (%s)%s\n", o.out.c_str(), scene.width, scene.height,
+                lab->id.c_str(), step, context->info().backend.c_str(), context->info().renderer.c_str(),
+                bad ? (", " + std::to_string(bad) + " NaN/Inf pixels").c_str() : "");
+    return 0;
+}
+
+// One measurement in a fresh child process, so every run pays for loading
+// the driver as a student's first run does.
+static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
+    int fds[2];
+    if (pipe(fds) != 0) return false;
+    pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        double result[2] = {-1, -1};
+        try {
+            auto t0 = std::chrono::steady_clock::now();
+            auto context = createHeadless(backend);
+            auto t1 = std::chrono::steady_clock::now();
+            const Lab& lab = allLabs().front();
+            Scene scene = loadScene(lab.folder() + "/scenes/" + "bench.toml");
+            Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+            renderScene(scene, lab, program, lab.lastStep());
+            auto t2 = std::chrono::steady_clock::now();
+            result[0] = std::chrono::duration<double, std::milli>(t1 - t0).count();
+            result[1] = std::chrono::duration<double, std::milli>(t2 - t1).count();
+        } catch (const Error& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+        }
+        ssize_t ignored = write(fds[1], result, sizeof result);
+        (void)ignored;
+        _exit(0);
+    }
+    close(fds[1]);
+    double result[2] = {-1, -1};
+    bool ok = read(fds[0], result, sizeof result) == sizeof result && result[0] >= 0;
+    close(fds[0]);
+    waitpid(pid, nullptr, 0);
+    createMs = result[0], frameMs = result[1];
+    return ok;
+}
+
+static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+static int benchContext(int runs) {
+    if (allLabs().empty()) throw Error("bench-context needs a lab to draw its first frame");
+    std::printf("context creation and first frame (lab %s, scenes/bench.toml), %d fresh processes each\n",
+                allLabs().front().id.c_str(), runs);
+    std::printf("%-8s %14s %14s %14s\n", "backend", "create median", "frame median", "create min..max");
+    for (Backend b : {Backend::OSMesa, Backend::EGL}) {
+        std::vector<double> create, frame;
+        for (int i = 0; i < runs; ++i) {
+            double c, f;
+            if (measureOnce(b, c, f)) create.push_back(c), frame.push_back(f);
+        }
+        if (create.empty()) {
+            std::printf("%-8s unavailable\n", backendName(b));
+            continue;
+        }
+        std::printf("%-8s %11.1f ms %11.1f ms %8.1f..%.1f ms\n", backendName(b), median(create),
+                    median(frame), *std::min_element(create.begin(), create.end()),
+                    *std::max_element(create.begin(), create.end()));
+    }
+    return 0;
+}
+
+void addFrameworkVerbs(CLI::App& app, Verbs& verbs) {
+    verbs.add(app.add_subcommand("info", "List the headless backends (GL version, renderer) and the labs"), info);
+
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* r = app.add_subcommand("render", "Render a scene headlessly to an image file");
+    r->add_option("args", o->args, "[LAB] SCENE: a scene file, or a scene name in the lab's scenes/")
+        ->required()->expected(1, 2);
+    r->add_option("-o,--out", o->out, "Output image (PNG, EXR, ...)")->required();
+    r->add_flag("--solution", o->solution, "Use solutions/ instead of the student files in labs/");
+    r->add_option("--shaders", o->shaders, "Use the student files in this folder (a submission)");
+    r->add_option("--step", o->step, "Lecture step to show (default: the scene's, else the last)");
+    r->add_option("--backend", o->backend, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    r->get_option("--solution")->excludes("--shaders");
+    verbs.add(r, [o] { return render(*o); });
+
+    auto runs = std::make_shared<int>(7);
+    CLI::App* b = app.add_subcommand("bench-context", "Benchmark context creation and first frame per backend");
+    b->add_option("--runs", *runs, "Fresh processes per backend")->check(CLI::Range(1, 100));
+    verbs.add(b, [runs] { return benchContext(*runs); });
+}
+
+}  // namespace texmap

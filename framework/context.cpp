@@ -1,0 +1,57 @@
+#include "context.h"
+
+#include "error.h"
+#include "gl.h"
+
+namespace texmap {
+
+Backend parseBackend(const std::string& name) {
+    if (name == "auto") return Backend::Auto;
+    if (name == "osmesa") return Backend::OSMesa;
+    if (name == "egl") return Backend::EGL;
+    throw Error("unknown backend '" + name + "' (expected auto, osmesa or egl)");
+}
+
+const char* backendName(Backend backend) {
+    switch (backend) {
+        case Backend::OSMesa: return "osmesa";
+        case Backend::EGL: return "egl";
+        default: return "auto";
+    }
+}
+
+void HeadlessContext::readInfo(const char* backend) {
+    info_.backend = backend;
+    info_.version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    info_.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    info_.anisotropy = GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic;
+    if (info_.anisotropy) glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &info_.maxAnisotropy);
+}
+
+std::unique_ptr<HeadlessContext> createHeadless(Backend backend) {
+    if (backend == Backend::OSMesa) return createOSMesaContext();
+    if (backend == Backend::EGL) return createEGLContext();
+    std::string reasons;
+    for (Backend b : {Backend::OSMesa, Backend::EGL}) {
+        try {
+            return createHeadless(b);
+        } catch (const Error& e) {
+            reasons += std::string("\n  ") + e.what();
+        }
+    }
+    throw Error("no headless OpenGL backend works here:" + reasons);
+}
+
+BackendReport probeBackend(Backend backend) {
+    BackendReport report{backend, false, {}, {}};
+    try {
+        auto context = createHeadless(backend);
+        report.available = true;
+        report.info = context->info();
+    } catch (const Error& e) {
+        report.whyNot = e.what();
+    }
+    return report;
+}
+
+}  // namespace texmap

@@ -1,0 +1,44 @@
+// framebuffer.h: an off-screen render target, RGBA8 or RGBA32F, with a depth
+// buffer only when asked for. read() returns an image with the top row first,
+// the way image files and the grader expect.
+#pragma once
+#include "gl.h"
+#include "image.h"
+
+namespace texmap {
+
+enum class ColorFormat { RGBA8, RGBA32F };
+
+class Framebuffer {
+public:
+    Framebuffer(int width, int height, ColorFormat format, bool depth);
+    ~Framebuffer();
+    Framebuffer(Framebuffer&& other) noexcept;
+    Framebuffer& operator=(Framebuffer&& other) noexcept;
+    Framebuffer(const Framebuffer&) = delete;
+    Framebuffer& operator=(const Framebuffer&) = delete;
+
+    // Binds it as GL_FRAMEBUFFER and sets the viewport to cover it.
+    void bind() const;
+    // glReadPixels of the colour attachment; rows flipped so row 0 is the top.
+    // Leaves this framebuffer bound.
+    OIIO::ImageBuf read() const;
+
+    GLuint id() const { return fbo_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    ColorFormat format() const { return format_; }
+    bool hasDepth() const { return depth_ != 0; }
+
+private:
+    GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+    int width_ = 0, height_ = 0;
+    ColorFormat format_ = ColorFormat::RGBA8;
+    void release();
+};
+
+// Reads the currently bound read framebuffer (a window's back buffer, say)
+// as RGBA8 with the top row first.
+OIIO::ImageBuf readPixels(int width, int height);
+
+}  // namespace texmap

@@ -1,0 +1,57 @@
+#include "gl.h"
+
+#include <cstdio>
+
+#include "error.h"
+
+namespace texmap {
+
+void loadGl(GetProcAddress getProc, const char* backend) {
+    int version = gladLoadGL(getProc);
+    if (version == 0)
+        throw Error(std::string(backend) + ": could not load OpenGL entry points");
+    int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major * 10 + minor < 33)
+        throw Error(std::string(backend) + ": OpenGL " + std::to_string(major) + "." +
+                    std::to_string(minor) + " found, 3.3 core needed");
+#ifndef NDEBUG
+    installGlDebugOutput();
+#endif
+}
+
+const char* glErrorName(GLenum error) {
+    switch (error) {
+        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+        default: return "unknown GL error";
+    }
+}
+
+int checkGlErrors(const char* file, int line) {
+    int count = 0;
+    // A lost context can report the same error forever; stop after a few.
+    for (GLenum e; count < 16 && (e = glGetError()) != GL_NO_ERROR; ++count)
+        std::fprintf(stderr, "%s:%d: %s (0x%04x)\n", file, line, glErrorName(e), e);
+    return count;
+}
+
+static void GLAPIENTRY onGlMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                                   const GLchar* message, const void*) {
+    // Notifications (buffer placement hints and the like) are noise for a student.
+    if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
+    std::fprintf(stderr, "GL %s: %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning",
+                 message);
+}
+
+void installGlDebugOutput() {
+    if (!GLAD_GL_KHR_debug || !glDebugMessageCallback) return;
+    glEnable(GL_DEBUG_OUTPUT);
+    // Synchronous, so a debugger's backtrace stops at the call that caused it.
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(onGlMessage, nullptr);
+}
+
+}  // namespace texmap

@@ -1,0 +1,56 @@
+#include "image.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "error.h"
+
+namespace texmap {
+
+OIIO::ImageBuf loadImage(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw Error(where(path) + "no such image file");
+    OIIO::ImageBuf image(path);
+    // read() forces the whole file through the decoder now, so a corrupt file
+    // is reported here and not as garbage pixels later.
+    if (!image.read(0, 0, true) || image.has_error())
+        throw Error(where(path) + "cannot read image: " + image.geterror());
+    if (image.spec().width <= 0 || image.spec().height <= 0)
+        throw Error(where(path) + "image has no pixels");
+    return image;
+}
+
+void saveImage(const OIIO::ImageBuf& image, const std::string& path) {
+    namespace fs = std::filesystem;
+    fs::path target(path);
+    if (target.has_parent_path()) fs::create_directories(target.parent_path());
+    // Same folder and same extension, so the rename is atomic and OIIO picks
+    // the format from the name.
+    fs::path temp = target.parent_path() /
+                    ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+                     target.extension().string());
+    if (!image.write(temp.string())) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw Error(where(path) + "cannot write image: " + image.geterror());
+    }
+    fs::rename(temp, target);
+}
+
+long countNonFinite(const OIIO::ImageBuf& image) {
+    long count = 0;
+    const int channels = image.nchannels();
+    for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p) {
+        for (int c = 0; c < channels; ++c)
+            if (!std::isfinite(p[c])) {
+                ++count;
+                break;
+            }
+    }
+    return count;
+}
+
+}  // namespace texmap

@@ -1,0 +1,63 @@
+#include "lab.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "error.h"
+
+namespace texmap {
+
+static std::vector<Lab>& registry() {
+    static std::vector<Lab> labs;
+    return labs;
+}
+
+bool registerLab(Lab lab) {
+    auto& labs = registry();
+    labs.push_back(std::move(lab));
+    std::sort(labs.begin(), labs.end(), [](const Lab& a, const Lab& b) { return a.id < b.id; });
+    return true;
+}
+
+const std::vector<Lab>& allLabs() { return registry(); }
+
+const Lab& findLab(const std::string& id) {
+    std::string known;
+    for (const Lab& lab : registry()) {
+        std::string number = lab.id.substr(0, 2), name = lab.id.substr(3);
+        if (id == lab.id || id == number || id == name || id == std::to_string(std::atoi(number.c_str())))
+            return lab;
+        known += " " + lab.id;
+    }
+    throw Error("no lab '" + id + "' (labs:" + known + ")");
+}
+
+std::string projectRoot() {
+    const char* root = std::getenv("TEXMAP_ROOT");
+    return root && *root ? root : TEXMAP_SOURCE_DIR;
+}
+
+std::string Lab::folder() const { return projectRoot() + "/labs/" + id; }
+
+ProgramFiles Lab::programFiles(const std::string& dir) const {
+    ProgramFiles files;
+    files.vertex = {folder() + "/lab.vert"};
+    for (const auto& f : libraryFiles) files.fragment.push_back(folder() + "/" + f);
+    for (const auto& f : studentFiles) files.fragment.push_back(dir + "/" + f);
+    files.fragment.push_back(folder() + "/lab.frag");
+    return files;
+}
+
+std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders) {
+    namespace fs = std::filesystem;
+    if (!shaders.empty()) {
+        if (!fs::is_directory(shaders)) throw Error(where(shaders) + "no such folder");
+        // A submission holds lab folders; a single lab's folder holds files.
+        fs::path nested = fs::path(shaders) / lab.id;
+        return fs::is_directory(nested) ? nested.string() : shaders;
+    }
+    return projectRoot() + (solution ? "/solutions/" : "/labs/") + lab.id;
+}
+
+}  // namespace texmap

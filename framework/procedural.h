@@ -1,0 +1,22 @@
+// procedural.h: test images made by code (no licence needed).
+//   checkerboard  two colours, for aliasing and minification
+//   uvGrid        colour ramps (red = s, green = t) under a grid with an
+//                 "F" in every cell: a flip or mirror is obvious at a glance
+//   texelCode     every texel stores its own coordinates and mip level, so
+//                 a test can tell exactly which texel and level were read
+#pragma once
+#include <vector>
+
+#include "image.h"
+
+namespace texmap {
+
+OIIO::ImageBuf makeCheckerboard(int width, int height, int cells);
+OIIO::ImageBuf makeUvGrid(int width, int height, int cells = 8);
+
+// Level L of a texel-code chain, float RGBA: R = (i + 0.5) / width_L,
+// G = (j + 0.5) / height_L, B = L / 16, A = 1, with (i, j) the texel in GL's
+// convention (j = 0 is the first row uploaded). Upload with ImageRows::AsStored.
+std::vector<OIIO::ImageBuf> makeTexelCodeLevels(int width, int height);
+
+}  // namespace texmap

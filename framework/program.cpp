@@ -1,0 +1,200 @@
+#include "program.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <utility>
+
+namespace texmap {
+
+static bool warnings = true;
+void Program::setWarnings(bool on) { warnings = on; }
+
+std::string readTextFile(const std::string& path, size_t maxBytes) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error(where(path) + "no such file");
+    if (std::filesystem::file_size(path, ec) > maxBytes)
+        throw Error(where(path) + "file is larger than " + std::to_string(maxBytes) + " bytes");
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) throw Error(where(path) + "cannot read file");
+    return text.str();
+}
+
+std::string mapShaderLog(const std::string& log, const std::vector<std::string>& paths) {
+    static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (.*)$)");
+    static const std::regex nvidia(R"(^(\d+)\((\d+)\) ?: (.*)$)");
+    static const std::regex generic(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+    auto file = [&](const std::string& n) {
+        size_t i = std::stoul(n);
+        return i >= 1 && i <= paths.size() ? paths[i - 1] : "<preamble>";
+    };
+    std::istringstream in(log);
+    std::string line, out;
+    std::smatch m;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) continue;
+        if (std::regex_match(line, m, mesa))
+            out += file(m[1]) + ":" + m[2].str() + ":" + m[3].str() + ": " + m[4].str();
+        else if (std::regex_match(line, m, nvidia))
+            out += file(m[1]) + ":" + m[2].str() + ": " + m[3].str();
+        else if (std::regex_match(line, m, generic))
+            out += file(m[2]) + ":" + m[3].str() + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") +
+                   m[4].str();
+        else
+            out += line;
+        out += "\n";
+    }
+    return out;
+}
+
+static std::string infoLog(GLuint object, bool isProgram) {
+    GLint length = 0;
+    isProgram ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
+              : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    isProgram ? glGetProgramInfoLog(object, length, nullptr, log.data())
+              : glGetShaderInfoLog(object, length, nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
+static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files,
+                           const std::string& defines, std::string& errors) {
+    std::vector<std::string> parts{"#version 330 core\n" + defines};
+    std::vector<std::string> paths;
+    for (size_t i = 0; i < files.size(); ++i) {
+        // "#line 1 N": the next line is line 1 of source string N.
+        parts.push_back("#line 1 " + std::to_string(i + 1) + "\n" + files[i].text + "\n");
+        paths.push_back(files[i].path);
+    }
+    std::vector<const char*> strings;
+    for (const auto& p : parts) strings.push_back(p.c_str());
+    GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, GLsizei(strings.size()), strings.data(), nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        std::string log = mapShaderLog(infoLog(shader, false), paths);
+        errors += log.empty() ? "shader failed to compile, and the driver gave no reason\n" : log;
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+Program compileProgram(const std::vector<ShaderFile>& vertex,
+                       const std::vector<ShaderFile>& fragment, const std::string& defines) {
+    std::string errors;
+    GLuint vs = compileStage(GL_VERTEX_SHADER, vertex, defines, errors);
+    GLuint fs = compileStage(GL_FRAGMENT_SHADER, fragment, defines, errors);
+    if (!vs || !fs) {
+        if (vs) glDeleteShader(vs);
+        if (fs) glDeleteShader(fs);
+        throw ShaderError(errors);
+    }
+    Program program;
+    program.id_ = glCreateProgram();
+    glAttachShader(program.id_, vs);
+    glAttachShader(program.id_, fs);
+    // The meshes' attribute numbers, fixed so every lab's VAO fits every program.
+    glBindAttribLocation(program.id_, 0, "position");
+    glBindAttribLocation(program.id_, 1, "normal");
+    glBindAttribLocation(program.id_, 2, "texCoords");
+    glLinkProgram(program.id_);
+    // Shaders can go once linked; the program keeps what it needs.
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program.id_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        std::string names;
+        for (const auto& f : fragment) names += (names.empty() ? "" : ", ") + f.path;
+        throw ShaderError(names + ": link error: " + infoLog(program.id_, true));
+    }
+    TEXMAP_GL_CHECK();
+    return program;
+}
+
+Program loadProgram(const ProgramFiles& files) {
+    auto read = [](const std::vector<std::string>& paths) {
+        std::vector<ShaderFile> out;
+        for (const auto& p : paths) out.push_back({p, readTextFile(p)});
+        return out;
+    };
+    return compileProgram(read(files.vertex), read(files.fragment), files.defines);
+}
+
+Program::~Program() {
+    if (id_) glDeleteProgram(id_);
+}
+
+Program::Program(Program&& o) noexcept { *this = std::move(o); }
+
+Program& Program::operator=(Program&& o) noexcept {
+    if (this != &o) {
+        if (id_) glDeleteProgram(id_);
+        id_ = std::exchange(o.id_, 0);
+        locations_ = std::move(o.locations_);
+    }
+    return *this;
+}
+
+GLint Program::uniform(const char* name, bool warn) {
+    auto it = locations_.find(name);
+    if (it != locations_.end()) return it->second;
+    GLint location = glGetUniformLocation(id_, name);
+    if (!warn) return location;  // not cached, so a later set() still warns once
+    if (location < 0 && warnings)
+        std::fprintf(stderr, "warning: uniform '%s' is not active in the program (misspelt, or "
+                     "unused so the compiler removed it)\n", name);
+    locations_.emplace(name, location);
+    return location;
+}
+
+void Program::set(const char* n, int v) { glUniform1i(uniform(n), v); }
+void Program::set(const char* n, float v) { glUniform1f(uniform(n), v); }
+void Program::set(const char* n, const glm::vec2& v) { glUniform2fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::vec3& v) { glUniform3fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::vec4& v) { glUniform4fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::ivec2& v) { glUniform2iv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::mat3& m) {
+    glUniformMatrix3fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
+}
+void Program::set(const char* n, const glm::mat4& m) {
+    glUniformMatrix4fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+ReloadingProgram::ReloadingProgram(ProgramFiles files) : files_(std::move(files)) {}
+
+void ReloadingProgram::setDefines(const std::string& defines) {
+    if (defines != files_.defines) files_.defines = defines, dirty_ = true;
+}
+
+bool ReloadingProgram::poll() {
+    std::vector<std::filesystem::file_time_type> now;
+    for (const auto* list : {&files_.vertex, &files_.fragment})
+        for (const auto& path : *list) {
+            std::error_code ec;
+            now.push_back(std::filesystem::last_write_time(path, ec));
+        }
+    if (!dirty_ && now == stamps_) return false;
+    stamps_ = now;
+    dirty_ = false;
+    try {
+        program_ = loadProgram(files_);
+        error_.clear();
+        return true;
+    } catch (const Error& e) {
+        error_ = e.what();  // the last good program stays in program_
+        return false;
+    }
+}
+
+}  // namespace texmap

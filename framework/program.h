@@ -1,0 +1,112 @@
+// program.h: GLSL programs built from several files per stage.
+//
+// Each stage is "#version 330 core", then each file preceded by "#line 1 N",
+// so the driver numbers lines per file and every compiler message is mapped
+// back to "labs/03-mirror/mirror.frag:17: error: ...". Files must not carry a
+// #version line of their own.
+//
+// What this does not do: bind anything behind your back. use() is
+// glUseProgram; the uniform setters need the program in use, as glUniform does.
+#pragma once
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "error.h"
+#include "gl.h"
+
+namespace texmap {
+
+struct ShaderFile {
+    std::string path;  // shown in messages; read from disk by loadProgram
+    std::string text;
+};
+
+struct ProgramFiles {
+    std::vector<std::string> vertex, fragment;
+    std::string defines;  // extra lines after #version, e.g. "#define STEP 2\n"
+};
+
+// Thrown for compile and link errors; what() is the mapped log.
+class ShaderError : public Error {
+public:
+    using Error::Error;
+};
+
+class Program {
+public:
+    Program() = default;
+    ~Program();
+    Program(Program&& other) noexcept;
+    Program& operator=(Program&& other) noexcept;
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+
+    GLuint id() const { return id_; }
+    explicit operator bool() const { return id_ != 0; }
+    void use() const { glUseProgram(id_); }
+
+    // Location of a uniform, cached; -1 (and one warning) when the program
+    // has no active uniform of that name: misspelt, or unused so the
+    // compiler removed it.
+    GLint uniform(const char* name, bool warn = true);
+    // Sets a uniform only if the program has it, silently: for the common
+    // uniforms every lab gets, which a given shader may not use.
+    template <class T>
+    void setIfActive(const char* name, const T& v) {
+        if (uniform(name, false) >= 0) set(name, v);
+    }
+    void set(const char* name, int v);
+    void set(const char* name, float v);
+    void set(const char* name, const glm::vec2& v);
+    void set(const char* name, const glm::vec3& v);
+    void set(const char* name, const glm::vec4& v);
+    void set(const char* name, const glm::ivec2& v);
+    void set(const char* name, const glm::mat3& m);
+    void set(const char* name, const glm::mat4& m);
+
+    static void setWarnings(bool on);  // off in the grader, where stubs leave uniforms unused
+
+private:
+    friend Program compileProgram(const std::vector<ShaderFile>&, const std::vector<ShaderFile>&,
+                                  const std::string&);
+    GLuint id_ = 0;
+    std::unordered_map<std::string, GLint> locations_;
+};
+
+// Compiles and links; throws ShaderError with every message mapped to its file and line.
+Program compileProgram(const std::vector<ShaderFile>& vertex, const std::vector<ShaderFile>& fragment,
+                       const std::string& defines = "");
+// Reads the files (Error naming any that is missing) and compiles them.
+Program loadProgram(const ProgramFiles& files);
+// Rewrites a driver's info log: "0:17(5): error: x" (Mesa), "0(17) : error x"
+// (NVIDIA) and "ERROR: 0:17: x" (others) become "file:17:5: error: x".
+std::string mapShaderLog(const std::string& log, const std::vector<std::string>& paths);
+
+// Hot reload: poll() recompiles when any file's modification time changes.
+// A failed build keeps the last good program running and keeps the message
+// in error() until a build succeeds.
+class ReloadingProgram {
+public:
+    explicit ReloadingProgram(ProgramFiles files);
+    // True when a new program was built this call.
+    bool poll();
+    Program& program() { return program_; }
+    const std::string& error() const { return error_; }
+    const ProgramFiles& files() const { return files_; }
+    void setDefines(const std::string& defines);  // forces a rebuild on the next poll
+
+private:
+    ProgramFiles files_;
+    Program program_;
+    std::string error_;
+    std::vector<std::filesystem::file_time_type> stamps_;
+    bool dirty_ = true;
+};
+
+std::string readTextFile(const std::string& path, size_t maxBytes = 1 << 20);
+
+}  // namespace texmap

@@ -1,0 +1,113 @@
+#include "renderer.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "error.h"
+#include "framebuffer.h"
+#include "procedural.h"
+
+namespace texmap {
+
+static OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& d) {
+    try {
+        if (d.procedural == "checker") return makeCheckerboard(d.width, d.height, d.cells);
+        if (d.procedural == "uvgrid") return makeUvGrid(d.width, d.height, d.cells);
+        return loadImage(d.file);
+    } catch (const Error& e) {
+        throw Error(where(scene.path, d.pos.line, d.pos.column) + "texture '" + d.name + "': " + e.what());
+    }
+}
+
+SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene), lab_(lab) {
+    auto useTexture = [&](const std::string& name) {
+        if (textures_.count(name)) return;
+        const TextureDesc& d = *scene.texture(name);
+        Texture t = d.procedural == "texelcode"
+                        ? createTexture(makeTexelCodeLevels(d.width, d.height), d.rows, d.sampler)
+                        : createTexture(loadTextureImage(scene, d), d.rows, d.sampler);
+        stats_.textures++;
+        if (t.levels() > 1) stats_.mipChains++;
+        textures_.emplace(name, TextureSlot{std::move(t), d.sampler});
+    };
+    for (const ObjectDesc& o : scene.objects) {
+        if (!meshes_.count(o.mesh)) meshes_[o.mesh] = std::make_unique<Mesh>(makeMesh(o.mesh)), stats_.meshes++;
+        for (const auto& name : o.textures) useTexture(name);
+    }
+    for (const PictureDesc& p : scene.pictures) useTexture(p.texture);
+    for (const LabParam& p : lab.params) params_[p.name] = p.value;
+    for (const auto& [name, param] : scene.params) params_[name] = float(param.value);
+    stats_.depth = scene.depth;
+}
+
+void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) {
+    auto it = textures_.find(name);
+    if (it == textures_.end()) return;
+    it->second.sampler = sampler;
+    applySampler(it->second.texture, sampler);
+    if (it->second.texture.levels() > 1) stats_.mipChains = std::max(stats_.mipChains, 1);
+}
+
+Sampler SceneRenderer::sampler(const std::string& name) const {
+    auto it = textures_.find(name);
+    return it == textures_.end() ? Sampler{} : it->second.sampler;
+}
+
+void SceneRenderer::draw(Program& program, int step, const Camera& camera, int width, int height) {
+    const glm::vec4& bg = scene_.background;
+    glClearColor(bg.r, bg.g, bg.b, bg.a);
+    glClear(GL_COLOR_BUFFER_BIT | (scene_.depth ? GL_DEPTH_BUFFER_BIT : 0));
+    scene_.depth ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+    program.use();
+    // Without a [camera] the lecture's square is drawn straight in clip space.
+    glm::mat4 world2eye(1), eye2clip(1);
+    if (scene_.hasCamera) {
+        world2eye = camera.world2eye();
+        eye2clip = camera.eye2clip(float(width) / float(height));
+    }
+    program.setIfActive("world2eye", world2eye);
+    program.setIfActive("eye2clip", eye2clip);
+    program.setIfActive("eyeWorld", glm::vec3(glm::inverse(world2eye)[3]));
+    program.setIfActive("step", step);
+    program.setIfActive("viewportSize", glm::vec2(width, height));
+    if (scene_.light) {
+        program.setIfActive("lightWorld", scene_.light->position);
+        program.setIfActive("lightColor", scene_.light->color);
+    }
+    for (const auto& [name, value] : params_) program.setIfActive(name.c_str(), value);
+    for (const ObjectDesc& object : scene_.objects) {
+        program.setIfActive("model2world", object.model2world);
+        program.setIfActive("texMatrix", object.texMatrix);
+        program.setIfActive("normal2world", glm::inverseTranspose(glm::mat3(object.model2world)));
+        // The picture's texture is bound after the object's own, on the next unit.
+        std::vector<std::string> names = object.textures;
+        for (const PictureDesc& p : scene_.pictures) names.push_back(p.texture);
+        for (size_t unit = 0; unit < names.size(); ++unit) {
+            const std::string& name = names[unit];
+            TextureSlot& slot = textures_.at(name);
+            glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+            glBindTexture(GL_TEXTURE_2D, slot.texture.id());
+            program.setIfActive(name.c_str(), int(unit));
+            const Sampler& s = slot.sampler;
+            program.setIfActive((name + "Wrap").c_str(), glm::ivec2(int(s.wrapS), int(s.wrapT)));
+            program.setIfActive((name + "Filter").c_str(), glm::ivec2(int(s.minFilter), int(s.magFilter)));
+            program.setIfActive((name + "Border").c_str(), s.border);
+            program.setIfActive((name + "LodBias").c_str(), s.lodBias);
+        }
+        if (lab_.setUniforms) lab_.setUniforms(program, DrawState{scene_, object, world2eye, eye2clip, step});
+        meshes_.at(object.mesh)->draw();
+    }
+    glActiveTexture(GL_TEXTURE0);
+    TEXMAP_GL_CHECK();
+}
+
+OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step,
+                           RenderStats* stats) {
+    SceneRenderer renderer(scene, lab);
+    Framebuffer target(scene.width, scene.height, scene.format, scene.depth);
+    target.bind();
+    renderer.draw(program, step, scene.camera, scene.width, scene.height);
+    if (stats) *stats = renderer.stats();
+    return target.read();
+}
+
+}  // namespace texmap

@@ -1,0 +1,64 @@
+// renderer.h: draws a scene with a lab's program. It creates only what the
+// scene names: the meshes its objects use, the textures its objects and
+// pictures use, a mip chain only for a mipmapped min filter, a depth buffer
+// only for solid meshes.
+//
+// Uniforms every lab program may declare (set only where active):
+//   mat4 model2world, world2eye, eye2clip; mat3 normal2world, texMatrix;
+//   vec3 eyeWorld, lightWorld, lightColor; int step; vec2 viewportSize;
+//   per texture NAME: sampler2D NAME, ivec2 NAMEWrap (GL_REPEAT, ... as ints),
+//   ivec2 NAMEFilter (min, mag), vec4 NAMEBorder, float NAMELodBias;
+//   per [params] entry or lab parameter: float NAME.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include "camera.h"
+#include "lab.h"
+#include "mesh.h"
+#include "scene.h"
+#include "texture.h"
+
+namespace texmap {
+
+struct RenderStats {
+    int meshes = 0;      // meshes built
+    int textures = 0;    // textures created
+    int mipChains = 0;   // textures with more than one level
+    bool depth = false;  // depth buffer and test in use
+};
+
+class SceneRenderer {
+public:
+    // Needs a current GL context. Loads the scene's images (Error naming the
+    // scene line of a texture whose file is bad).
+    SceneRenderer(const Scene& scene, const Lab& lab);
+    // Draws into the bound framebuffer, `width` x `height` pixels.
+    void draw(Program& program, int step, const Camera& camera, int width, int height);
+    // Changes a texture's sampler (the window's menus do this).
+    void setSampler(const std::string& texture, const Sampler& sampler);
+    Sampler sampler(const std::string& texture) const;
+    std::map<std::string, float>& params() { return params_; }
+    const RenderStats& stats() const { return stats_; }
+    const Scene& scene() const { return scene_; }
+
+private:
+    struct TextureSlot {
+        Texture texture;
+        Sampler sampler;
+    };
+    const Scene& scene_;
+    const Lab& lab_;
+    std::map<std::string, std::unique_ptr<Mesh>> meshes_;
+    std::map<std::string, TextureSlot> textures_;
+    std::map<std::string, float> params_;
+    RenderStats stats_;
+};
+
+// The image a scene renders to, headlessly, top row first: RGBA8, or RGBA32F
+// when the scene asks for a float target. Needs a current context.
+OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step,
+                           RenderStats* stats = nullptr);
+
+}  // namespace texmap

@@ -1,0 +1,104 @@
+#include "texture.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "error.h"
+
+namespace texmap {
+
+bool usesMipmaps(GLenum f) {
+    return f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST ||
+           f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+Texture::Texture(int width, int height) : width_(width), height_(height), levels_(1) {
+    glGenTextures(1, &id_);
+}
+
+Texture::~Texture() {
+    if (id_) glDeleteTextures(1, &id_);
+}
+
+Texture::Texture(Texture&& o) noexcept { *this = std::move(o); }
+
+Texture& Texture::operator=(Texture&& o) noexcept {
+    if (this != &o) {
+        if (id_) glDeleteTextures(1, &id_);
+        id_ = std::exchange(o.id_, 0);
+        width_ = o.width_, height_ = o.height_, levels_ = o.levels_, isFloat_ = o.isFloat_;
+    }
+    return *this;
+}
+
+// Any channel count in, RGBA out: grey is copied to R, G and B, a missing
+// alpha becomes 1.
+static OIIO::ImageBuf toRGBA(const OIIO::ImageBuf& image) {
+    const int n = image.nchannels();
+    int order[4] = {0, n >= 3 ? 1 : 0, n >= 3 ? 2 : 0, n == 4 ? 3 : (n == 2 ? 1 : -1)};
+    float fill[4] = {0, 0, 0, 1};
+    return OIIO::ImageBufAlgo::channels(image, 4, order, fill);
+}
+
+Texture createTexture(const OIIO::ImageBuf& image, ImageRows rows, const Sampler& sampler) {
+    return createTexture(std::vector<OIIO::ImageBuf>{image}, rows, sampler);
+}
+
+Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
+                      const Sampler& sampler) {
+    const OIIO::ImageSpec& spec = levels.at(0).spec();
+    Texture texture(spec.width, spec.height);
+    texture.isFloat_ = spec.format.basetype == OIIO::TypeDesc::HALF ||
+                       spec.format.basetype == OIIO::TypeDesc::FLOAT;
+    const OIIO::TypeDesc type = texture.isFloat_ ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    // RGBA rows are 4-byte aligned anyway, but the default unpack alignment
+    // of 4 is the classic cause of sheared RGB images, so state it.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (size_t level = 0; level < levels.size(); ++level) {
+        OIIO::ImageBuf rgba = toRGBA(levels[level]);
+        if (rows == ImageRows::FlipToGL) rgba = OIIO::ImageBufAlgo::flip(rgba);
+        const int w = rgba.spec().width, h = rgba.spec().height;
+        std::vector<unsigned char> pixels(size_t(w) * h * 4 * type.size());
+        rgba.get_pixels(OIIO::ROI::All(), type, pixels.data());
+        glTexImage2D(GL_TEXTURE_2D, GLint(level), texture.isFloat_ ? GL_RGBA32F : GL_RGBA8, w, h, 0,
+                     GL_RGBA, texture.isFloat_ ? GL_FLOAT : GL_UNSIGNED_BYTE, pixels.data());
+    }
+    texture.levels_ = int(levels.size());
+    if (levels.size() > 1) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
+    applySampler(texture, sampler);
+    TEXMAP_GL_CHECK();
+    return texture;
+}
+
+float maxAnisotropy() {
+    if (!GLAD_GL_ARB_texture_filter_anisotropic && !GLAD_GL_EXT_texture_filter_anisotropic)
+        return 1.0f;
+    float most = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &most);
+    return most;
+}
+
+void applySampler(Texture& texture, const Sampler& s) {
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    if (usesMipmaps(s.minFilter) && texture.levels_ == 1) {
+        glGenerateMipmap(GL_TEXTURE_2D);
+        texture.levels_ = 1 + int(std::floor(std::log2(std::max(texture.width_, texture.height_))));
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(s.minFilter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(s.magFilter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(s.wrapS));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(s.wrapT));
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, s.lodBias);
+    const float most = maxAnisotropy();
+    if (most > 1.0f)
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, std::clamp(s.anisotropy, 1.0f, most));
+    TEXMAP_GL_CHECK();
+}
+
+}  // namespace texmap

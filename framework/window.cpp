@@ -1,0 +1,67 @@
+#include "window.h"
+
+#include "gl.h"  // before GLFW, which must not pull in a system GL header
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+
+#include "error.h"
+
+namespace texmap {
+
+static Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+
+Window::Window(const WindowOptions& o) {
+    glfwSetErrorCallback([](int, const char* message) { std::fprintf(stderr, "glfw: %s\n", message); });
+    if (!glfwInit()) throw Error("cannot open a window: no display (set DISPLAY, or render headlessly)");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // macOS refuses core without it
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+#ifndef NDEBUG
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE);
+#endif
+    window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
+    if (!window_) {
+        glfwTerminate();
+        throw Error("cannot create a window with an OpenGL 3.3 core context");
+    }
+    glfwMakeContextCurrent(window_);
+    loadGl(reinterpret_cast<GetProcAddress>(glfwGetProcAddress), "window");
+    glfwSwapInterval(o.vsync ? 1 : 0);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (self(w)->onKey) self(w)->onKey(key, action, mods);
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+        double x, y;
+        glfwGetCursorPos(w, &x, &y);
+        if (self(w)->onMouseButton) self(w)->onMouseButton(button, action, x, y);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+        if (self(w)->onCursor) self(w)->onCursor(x, y);
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
+        if (self(w)->onScroll) self(w)->onScroll(dy);
+    });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
+        if (self(w)->onResize) self(w)->onResize(width, height);
+    });
+}
+
+Window::~Window() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+void Window::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void Window::swapBuffers() { glfwSwapBuffers(window_); }
+void Window::pollEvents() { glfwPollEvents(); }
+void Window::framebufferSize(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
+std::string Window::version() const { return reinterpret_cast<const char*>(glGetString(GL_VERSION)); }
+std::string Window::renderer() const { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
+
+}  // namespace texmap
