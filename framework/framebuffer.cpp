@@ -82,6 +82,13 @@ OIIO::ImageBuf Framebuffer::read() const {
     return readBound(width_, height_, format_ == ColorFormat::RGBA32F);
 }
 
+void Framebuffer::blitTo(GLuint target) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
 OIIO::ImageBuf readPixels(int width, int height) { return readBound(width, height, false); }
 
 }  // namespace texmap

@@ -23,6 +23,10 @@ public:
     // glReadPixels of the colour attachment; rows flipped so row 0 is the top.
     // Leaves this framebuffer bound.
     OIIO::ImageBuf read() const;
+    // Copies the colour pixels 1:1 into framebuffer `target` (0: a window's
+    // back buffer) at its lower-left corner, and leaves `target` bound. The
+    // window shows exactly the pixels the headless path reads.
+    void blitTo(GLuint target) const;
 
     GLuint id() const { return fbo_; }
     int width() const { return width_; }

@@ -26,18 +26,22 @@ OIIO::ImageBuf loadImage(const std::string& path) {
 void saveImage(const OIIO::ImageBuf& image, const std::string& path) {
     namespace fs = std::filesystem;
     fs::path target(path);
-    if (target.has_parent_path()) fs::create_directories(target.parent_path());
+    std::error_code ec;
+    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
     // Same folder and same extension, so the rename is atomic and OIIO picks
     // the format from the name.
     fs::path temp = target.parent_path() /
                     ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
                      target.extension().string());
     if (!image.write(temp.string())) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
+        fs::remove(temp, ec);
         throw Error(where(path) + "cannot write image: " + image.geterror());
     }
-    fs::rename(temp, target);
+    fs::rename(temp, target, ec);
+    if (ec) {
+        fs::remove(temp, ec);
+        throw Error(where(path) + "cannot write image: the path is taken or not writable");
+    }
 }
 
 long countNonFinite(const OIIO::ImageBuf& image) {

@@ -25,13 +25,20 @@ std::string readTextFile(const std::string& path, size_t maxBytes) {
     return text.str();
 }
 
+// Large enough for any shader a student writes; small enough that
+// kLinesPerFile times the number of files stays far inside an int.
+constexpr size_t kLinesPerFile = 100000;
+
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& paths) {
     static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (.*)$)");
     static const std::regex nvidia(R"(^(\d+)\((\d+)\) ?: (.*)$)");
     static const std::regex generic(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
-    auto file = [&](const std::string& n) {
-        size_t i = std::stoul(n);
-        return i >= 1 && i <= paths.size() ? paths[i - 1] : "<preamble>";
+    // Returns "path:line" from the reported source number and line.
+    auto place = [&](const std::string& source, const std::string& line) {
+        size_t n = std::stoul(source), l = std::stoul(line);
+        if (l > kLinesPerFile) n = l / kLinesPerFile, l %= kLinesPerFile;
+        std::string path = n >= 1 && n <= paths.size() ? paths[n - 1] : "<preamble>";
+        return path + ":" + std::to_string(l);
     };
     std::istringstream in(log);
     std::string line, out;
@@ -40,11 +47,11 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
         if (std::regex_match(line, m, mesa))
-            out += file(m[1]) + ":" + m[2].str() + ":" + m[3].str() + ": " + m[4].str();
+            out += place(m[1], m[2]) + ":" + m[3].str() + ": " + m[4].str();
         else if (std::regex_match(line, m, nvidia))
-            out += file(m[1]) + ":" + m[2].str() + ": " + m[3].str();
+            out += place(m[1], m[2]) + ": " + m[3].str();
         else if (std::regex_match(line, m, generic))
-            out += file(m[2]) + ":" + m[3].str() + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") +
+            out += place(m[2], m[3]) + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") +
                    m[4].str();
         else
             out += line;
@@ -69,8 +76,12 @@ static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files,
     std::vector<std::string> parts{"#version 330 core\n" + defines};
     std::vector<std::string> paths;
     for (size_t i = 0; i < files.size(); ++i) {
-        // "#line 1 N": the next line is line 1 of source string N.
-        parts.push_back("#line 1 " + std::to_string(i + 1) + "\n" + files[i].text + "\n");
+        // "#line L N": the next line is line L of source string N. Mesa logs
+        // every message as source 0, so the file number also rides in the
+        // line number: line L of file N is reported as N * kLinesPerFile + L.
+        const size_t n = i + 1;
+        parts.push_back("#line " + std::to_string(n * kLinesPerFile + 1) + " " + std::to_string(n) + "\n" +
+                        files[i].text + "\n");
         paths.push_back(files[i].path);
     }
     std::vector<const char*> strings;
@@ -128,7 +139,9 @@ Program loadProgram(const ProgramFiles& files) {
         for (const auto& p : paths) out.push_back({p, readTextFile(p)});
         return out;
     };
-    return compileProgram(read(files.vertex), read(files.fragment), files.defines);
+    std::vector<ShaderFile> vertex = read(files.vertex);  // in order: the first missing file is named
+    std::vector<ShaderFile> fragment = read(files.fragment);
+    return compileProgram(vertex, fragment, files.defines);
 }
 
 Program::~Program() {

@@ -76,7 +76,8 @@ public:
     void finish() const {
         for (auto&& [key, value] : table_)
             if (!used_.count(std::string(key.str())))
-                fail(value, context_ + "unknown key '" + std::string(key.str()) + "'");
+                throw Error(where(path_, int(key.source().begin.line), int(key.source().begin.column)) +
+                            "unknown key '" + context_ + std::string(key.str()) + "'");
     }
 
 private:

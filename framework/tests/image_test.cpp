@@ -1,0 +1,70 @@
+#include "image.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "procedural.h"
+#include "test_util.h"
+
+namespace texmap {
+namespace {
+
+TEST(Image, SavesAtomicallyAndLoadsBack) {
+    test::TempDir dir;
+    std::string path = dir.path + "/sub/grid.png";
+    saveImage(makeUvGrid(32, 16), path);
+    OIIO::ImageBuf back = loadImage(path);
+    EXPECT_EQ(back.spec().width, 32);
+    EXPECT_EQ(back.spec().height, 16);
+    // Nothing but the image itself is left in the folder.
+    int files = 0;
+    for (auto& e : std::filesystem::directory_iterator(dir.path + "/sub")) files++, (void)e;
+    EXPECT_EQ(files, 1);
+}
+
+TEST(Image, CorruptAndTruncatedFilesAreReportedWithTheirName) {
+    test::TempDir dir;
+    std::string junk = dir.file("junk.png", "this is not a PNG at all");
+    EXPECT_THROW(
+        {
+            try {
+                loadImage(junk);
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("junk.png"), std::string::npos);
+                throw;
+            }
+        },
+        Error);
+    std::string good = dir.path + "/good.png";
+    saveImage(makeCheckerboard(64, 64, 8), good);
+    std::string bytes;
+    {
+        std::ifstream in(good, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    std::string truncated = dir.file("truncated.png", bytes.substr(0, bytes.size() / 2));
+    EXPECT_THROW(loadImage(truncated), Error);
+    EXPECT_THROW(loadImage(dir.path + "/missing.png"), Error);
+}
+
+TEST(Image, FailedWriteLeavesNothingBehind) {
+    test::TempDir dir;
+    // A folder where the file should go makes the rename (or the write) fail.
+    std::filesystem::create_directories(dir.path + "/taken.png/inside");
+    EXPECT_ANY_THROW(saveImage(makeCheckerboard(8, 8, 2), dir.path + "/taken.png"));
+    int files = 0;
+    for (auto& e : std::filesystem::directory_iterator(dir.path)) files++, (void)e;
+    EXPECT_EQ(files, 1);  // only the folder that was already there
+}
+
+TEST(Image, CountsNonFinitePixels) {
+    OIIO::ImageBuf image(OIIO::ImageSpec(3, 1, 4, OIIO::TypeDesc::FLOAT));
+    const float ok[4] = {0, 0, 0, 1}, nan[4] = {0, NAN, 0, 1}, inf[4] = {0, 0, 0, INFINITY};
+    image.setpixel(0, 0, ok), image.setpixel(1, 0, nan), image.setpixel(2, 0, inf);
+    EXPECT_EQ(countNonFinite(image), 2);
+}
+
+}  // namespace
+}  // namespace texmap

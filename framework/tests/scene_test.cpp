@@ -1,0 +1,130 @@
+#include "scene.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_util.h"
+
+namespace texmap {
+namespace {
+
+const char* kGood = R"(lab = "01-filters"
+[image]
+width = 64
+height = 32
+step = 2
+
+[camera]
+eye = [0, 1, 3]
+
+[[texture]]
+name = "tex1"
+procedural = "checker"
+min_filter = "nearest"
+wrap_s = "mirrored_repeat"
+
+[[object]]
+mesh = "sphere"
+translate = [1, 0, 0]
+textures = ["tex1"]
+
+[params]
+gain = 2.5
+)";
+
+TEST(Scene, ParsesEveryTable) {
+    Scene s = parseScene(kGood, "good.toml");
+    EXPECT_EQ(s.lab, "01-filters");
+    EXPECT_EQ(s.width, 64);
+    EXPECT_EQ(s.height, 32);
+    EXPECT_EQ(s.step, 2);
+    EXPECT_TRUE(s.hasCamera);
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].sampler.minFilter, GLenum(GL_NEAREST));
+    EXPECT_EQ(s.textures[0].sampler.wrapS, GLenum(GL_MIRRORED_REPEAT));
+    EXPECT_EQ(s.textures[0].sampler.wrapT, GLenum(GL_REPEAT));
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].model2world[3], glm::vec4(1, 0, 0, 1));
+    EXPECT_TRUE(s.depth) << "a sphere needs a depth buffer";
+    EXPECT_DOUBLE_EQ(s.param("gain", 0), 2.5);
+}
+
+TEST(Scene, FlatSquareNeedsNoDepthBuffer) {
+    Scene s = parseScene("[[object]]\nmesh = \"square\"\n", "flat.toml");
+    EXPECT_FALSE(s.depth);
+    EXPECT_FALSE(s.hasCamera);
+}
+
+struct BadScene {
+    const char* text;
+    const char* where;  // "line:column"
+    const char* says;
+};
+
+class MalformedScene : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(MalformedScene, IsRejectedWithFileLineAndColumn) {
+    const BadScene& bad = GetParam();
+    try {
+        parseScene(bad.text, "labs/x/scenes/bad.toml");
+        FAIL() << "accepted:\n" << bad.text;
+    } catch (const Error& e) {
+        std::string message = e.what();
+        EXPECT_EQ(message.rfind(std::string("labs/x/scenes/bad.toml:") + bad.where + ": ", 0), 0u) << message;
+        EXPECT_NE(message.find(bad.says), std::string::npos) << message;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MalformedScene,
+    ::testing::Values(
+        BadScene{"[image]\nwidth = 64\nheight = = 3\n", "3:10", ""},                       // TOML syntax
+        BadScene{"[image]\nwidht = 64\n[[object]]\nmesh = \"square\"\n", "2:1", "unknown key 'image.widht'"},
+        BadScene{"[image]\nwidth = \"big\"\n", "2:9", "must be an integer"},
+        BadScene{"[image]\nwidth = 100000\n", "2:9", "out of range"},
+        BadScene{"[[object]]\nmesh = \"teapot\"\n", "2:8", "unknown mesh 'teapot'"},
+        BadScene{"[[object]]\nscale = [1, 1, 1]\n", "1:1", "missing required key 'mesh'"},
+        BadScene{"[[object]]\nmesh = \"square\"\ntextures = [\"nope\"]\n", "3:13", "no [[texture]] named 'nope'"},
+        BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nmin_filter = \"bilinear\"\n", "4:14",
+                 "unknown min filter 'bilinear'"},
+        BadScene{"[[texture]]\nname = \"t\"\n", "1:1", "exactly one of 'file' or 'procedural'"},
+        BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nsize = [0, 4]\n", "4:8", "texture.size"},
+        BadScene{"[camera]\neye = [0, 0]\n", "2:7", "array of 3 numbers"},
+        BadScene{"[camera]\neye = [0, 1, 0]\nup = [0, 1, 0]\n", "1:1", "on one line"},
+        BadScene{"[[object]]\nmesh = \"square\"\nscale = [1, 0, 1]\n", "1:1", "scale must not be zero"},
+        BadScene{"[params]\ngain = true\n[[object]]\nmesh = \"square\"\n", "2:8", "must be a finite number"},
+        BadScene{"image = 3\n", "1:9", "[image] must be a table"},
+        BadScene{"[image]\nwidth = 8\n", "1:1", "at least one [[object]]"}),
+    [](const ::testing::TestParamInfo<BadScene>& info) { return "case" + std::to_string(info.index); });
+
+TEST(Scene, MissingFileIsNamed) {
+    try {
+        loadScene("/nonexistent/scene.toml");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.toml"), std::string::npos);
+    }
+}
+
+TEST(Scene, TextureFilesResolveAgainstTheSceneFolder) {
+    Scene s = parseScene("[[texture]]\nname = \"t\"\nfile = \"../assets/a.png\"\n[[object]]\nmesh = \"square\"\n",
+                         "labs/02-faces/scenes/s.toml");
+    EXPECT_EQ(s.textures[0].file, "labs/02-faces/assets/a.png");
+}
+
+TEST(Scene, EveryShippedSceneLoads) {
+    int count = 0;
+    for (const auto& lab : std::filesystem::directory_iterator(std::string(TEXMAP_SOURCE_DIR) + "/labs")) {
+        if (!std::filesystem::is_directory(lab.path() / "scenes")) continue;
+        for (const auto& f : std::filesystem::directory_iterator(lab.path() / "scenes")) {
+            if (f.path().extension() != ".toml") continue;
+            EXPECT_NO_THROW(loadScene(f.path().string())) << f.path();
+            count++;
+        }
+    }
+    EXPECT_GT(count, 0);
+}
+
+}  // namespace
+}  // namespace texmap

@@ -1,0 +1,66 @@
+// A real GLFW window (under a private Xvfb when there is no display) must
+// show exactly what the headless renderer draws for the same scene.
+#include "window.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
+
+#include "framebuffer.h"
+#include "lab.h"
+#include "renderer.h"
+#include "test_util.h"
+
+namespace texmap {
+namespace {
+
+OIIO::ImageBuf renderInWindow(const Scene& scene, const Lab& lab, int step) {
+    WindowOptions options;
+    options.width = scene.width, options.height = scene.height, options.vsync = false;
+    Window window(options);
+    int w = 0, h = 0;
+    window.framebufferSize(w, h);
+    EXPECT_EQ(w, scene.width);
+    EXPECT_EQ(h, scene.height);
+    Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+    SceneRenderer renderer(scene, lab);
+    // The runner's path: draw off-screen, then copy to the window.
+    Framebuffer target(w, h, ColorFormat::RGBA8, scene.depth);
+    target.bind();
+    renderer.draw(program, step, scene.camera, w, h);
+    target.blitTo(0);
+    glFinish();
+    // Read the back buffer before swapping: after a swap its contents are undefined.
+    glReadBuffer(GL_BACK);
+    return readPixels(w, h);
+}
+
+TEST(Window, ShowsTheSamePixelsAsTheHeadlessRender) {
+    ASSERT_TRUE(test::ensureDisplay()) << "no X server and Xvfb could not start";
+    const Lab& lab = findLab("01-filters");
+    Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
+    OIIO::ImageBuf windowed = renderInWindow(scene, lab, 5);
+    OIIO::ImageBuf headless;
+    {
+        auto context = createHeadless(Backend::OSMesa);
+        Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+        headless = renderScene(scene, lab, program, 5);
+    }
+    // Alpha is left out: a window's default framebuffer may have none.
+    OIIO::ImageBuf a = OIIO::ImageBufAlgo::channels(windowed, 3, {0, 1, 2});
+    OIIO::ImageBuf b = OIIO::ImageBufAlgo::channels(headless, 3, {0, 1, 2});
+    auto cmp = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f);
+    EXPECT_EQ(cmp.nfail, 0u) << "max error " << cmp.maxerror << " at " << cmp.maxx << "," << cmp.maxy;
+}
+
+TEST(Window, ReportsHiDpiCorrectFramebufferSize) {
+    ASSERT_TRUE(test::ensureDisplay());
+    Window window(WindowOptions{200, 120, "size", false});
+    int w = 0, h = 0;
+    window.framebufferSize(w, h);
+    EXPECT_GE(w, 200);
+    EXPECT_GE(h, 120);
+    EXPECT_NE(window.version().find("Core Profile"), std::string::npos) << window.version();
+}
+
+}  // namespace
+}  // namespace texmap
