@@ -1,12 +1,12 @@
 add_library(texmap_framework STATIC
   error.cpp gl.cpp context.cpp context_osmesa.cpp context_egl.cpp window.cpp
   image.cpp texture.cpp procedural.cpp framebuffer.cpp program.cpp buffer.cpp
-  mesh.cpp camera.cpp scene.cpp lab.cpp renderer.cpp)
+  mesh.cpp camera.cpp scene.cpp lab.cpp renderer.cpp runner.cpp)
 target_include_directories(texmap_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(texmap_framework PRIVATE ${TEXMAP_WARNINGS})
 target_compile_definitions(texmap_framework PUBLIC
   TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLM_FORCE_SILENT_WARNINGS)
 target_link_libraries(texmap_framework PUBLIC glad glm::glm PkgConfig::OIIO
-  PRIVATE glfw PkgConfig::TOMLPP ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::TOMLPP PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 add_subdirectory(tests)

@@ -29,6 +29,7 @@ public:
     void blitTo(GLuint target) const;
 
     GLuint id() const { return fbo_; }
+    GLuint colorTexture() const { return color_; }
     int width() const { return width_; }
     int height() const { return height_; }
     ColorFormat format() const { return format_; }

@@ -12,6 +12,7 @@
 #include "image.h"
 #include "lab.h"
 #include "renderer.h"
+#include "runner.h"
 #include "verbs.h"
 
 namespace texmap {
@@ -134,7 +135,32 @@ static int benchContext(int runs) {
     return 0;
 }
 
+static void addRunVerbs(CLI::App& app, Verbs& verbs) {
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* run = app.add_subcommand("run", "Open a lab in a window: hot reload, compare, steps, screenshots");
+    run->add_option("lab", o->lab, "Lab, e.g. 01-filters (or 01, or filters)")->required();
+    run->add_option("--scene", o->scene, "Scene to open first (name in the lab's scenes/)");
+    run->add_flag("--solution", o->solution, "Run the solution instead of your files");
+    run->add_option("--shaders", o->shaders, "Run the student files in this folder (a submission)");
+    run->add_option("--step", o->step, "Lecture step to start at");
+    run->add_option("--screenshot-dir", o->screenshotDir, "Where the S key saves PNGs (default: here)");
+    run->get_option("--solution")->excludes("--shaders");
+    verbs.add(run, [o] { return runLab(*o); });
+
+    auto d = std::make_shared<RunOptions>();
+    CLI::App* demo = app.add_subcommand("demo", "Step through a lab's lecture steps with the solution, for class");
+    demo->add_option("lab", d->lab, "Lab, e.g. 01-filters")->required();
+    demo->add_option("--step", d->step, "Step to show first (Left/Right move on)");
+    demo->add_option("--scene", d->scene, "Scene to open first");
+    demo->add_option("--screenshot-dir", d->screenshotDir, "Where the S key saves PNGs");
+    verbs.add(demo, [d] {
+        d->solution = true, d->lecture = true;
+        return runLab(*d);
+    });
+}
+
 void addFrameworkVerbs(CLI::App& app, Verbs& verbs) {
+    addRunVerbs(app, verbs);
     verbs.add(app.add_subcommand("info", "List the headless backends (GL version, renderer) and the labs"), info);
 
     auto o = std::make_shared<RenderOptions>();

@@ -17,5 +17,7 @@ texmap_test(scene_test)
 # Window cases take turns with one X server rather than race to start several.
 set(TEST_PROPERTIES RESOURCE_LOCK xserver)
 texmap_test(window_test)
+texmap_test(runner_test)  # TEXMAP_BINARY is set where the texmap target is made
 unset(TEST_PROPERTIES)
 target_link_libraries(window_test PRIVATE glfw texmap_labs)
+target_link_libraries(runner_test PRIVATE texmap_labs)

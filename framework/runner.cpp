@@ -1,0 +1,286 @@
+#include "runner.h"
+
+#include "gl.h"  // before GLFW and ImGui's GLFW backend
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "framebuffer.h"
+#include "lab.h"
+#include "renderer.h"
+#include "window.h"
+
+namespace texmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Shows a scene image in the window, or the amplified difference of two.
+const char* kPresentVertex = R"(
+in vec3 position; in vec2 texCoords; out vec2 uv;
+void main() { gl_Position = vec4(position, 1.0); uv = vec2(texCoords.x, 1.0 - texCoords.y); }
+)";
+const char* kPresentFragment = R"(
+in vec2 uv; out vec4 color;
+uniform sampler2D image; uniform sampler2D reference; uniform int difference; uniform float gain;
+void main() {
+    vec4 a = texture(image, uv);
+    color = difference == 1 ? vec4(min(abs(a - texture(reference, uv)).rgb * gain, vec3(1.0)), 1.0)
+                            : vec4(a.rgb, 1.0);
+}
+)";
+
+std::vector<std::string> sceneFiles(const Lab& lab) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes", ec))
+        if (e.path().extension() == ".toml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+struct Runner {
+    RunOptions options;
+    const Lab& lab;
+    Window window;
+    std::vector<std::string> scenes;
+    size_t sceneIndex = 0;
+    std::unique_ptr<Scene> scene;
+    std::unique_ptr<SceneRenderer> renderer;
+    std::unique_ptr<Framebuffer> image, referenceImage;
+    std::unique_ptr<ReloadingProgram> program, reference;
+    std::unique_ptr<Texture> golden;  // where no solution is at hand
+    Program present;
+    std::unique_ptr<Mesh> square;
+    std::unique_ptr<OrbitControl> orbit;
+    bool orbiting = false, moved = false, showReference = false, showDifference = false, panel = true;
+    double lastX = 0, lastY = 0, frameMs = 0;
+    int step = 1;
+    float gain = 8;
+    std::string lastError;
+
+    Runner(const RunOptions& o, const Lab& l)
+        : options(o), lab(l), window(WindowOptions{1280, 720, "Texmap Labs: " + l.id, true}) {
+        scenes = sceneFiles(lab);
+        if (scenes.empty()) throw Error(lab.folder() + "/scenes: the lab has no scenes");
+        if (!o.scene.empty()) {
+            auto it = std::find_if(scenes.begin(), scenes.end(), [&](const std::string& s) {
+                return s == o.scene || fs::path(s).stem() == o.scene;
+            });
+            if (it == scenes.end()) throw Error(where(o.scene) + "no such scene in " + lab.folder() + "/scenes");
+            sceneIndex = size_t(it - scenes.begin());
+        }
+        std::string dir = shaderDir(lab, o.solution, o.shaders);
+        program = std::make_unique<ReloadingProgram>(lab.programFiles(dir));
+        std::string solutions = shaderDir(lab, true, "");
+        if (!o.solution && fs::is_directory(solutions))
+            reference = std::make_unique<ReloadingProgram>(lab.programFiles(solutions));
+        present = compileProgram({{"present.vert", kPresentVertex}}, {{"present.frag", kPresentFragment}});
+        square = std::make_unique<Mesh>(makeSquare());
+        loadCurrentScene(o.step);
+        std::printf("%s: %s, %s\nshaders: %s\n", lab.id.c_str(), lab.title.c_str(), window.renderer().c_str(),
+                    dir.c_str());
+        installInput();
+    }
+
+    void loadCurrentScene(int wantedStep) {
+        scene = std::make_unique<Scene>(loadScene(scenes[sceneIndex]));
+        renderer = std::make_unique<SceneRenderer>(*scene, lab);
+        image = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
+        referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
+        orbit = std::make_unique<OrbitControl>(scene->camera);
+        moved = false;
+        step = wantedStep > 0 ? wantedStep : (scene->step ? scene->step : lab.lastStep());
+        step = std::clamp(step, 1, lab.lastStep());
+        golden.reset();
+        std::string goldenPath = projectRoot() + "/autograder/golden/" + lab.id + "/" +
+                                 fs::path(scenes[sceneIndex]).stem().string() + ".png";
+        if (!reference && fs::is_regular_file(goldenPath)) {
+            Sampler nearest;
+            nearest.minFilter = nearest.magFilter = GL_NEAREST;
+            golden = std::make_unique<Texture>(createTexture(loadImage(goldenPath), ImageRows::FlipToGL, nearest));
+        }
+    }
+
+    void installInput() {
+        window.onKey = [this](int key, int action, int) {
+            if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+            if (key == GLFW_KEY_RIGHT) setStep(step + 1);
+            if (key == GLFW_KEY_LEFT) setStep(step - 1);
+            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) setStep(key - GLFW_KEY_0);
+            if (key == GLFW_KEY_C) showReference = !showReference;
+            if (key == GLFW_KEY_D) showDifference = !showDifference;
+            if (key == GLFW_KEY_S) screenshot();
+            if (key == GLFW_KEY_R) orbit = std::make_unique<OrbitControl>(scene->camera), moved = false;
+            if (key == GLFW_KEY_H) panel = !panel;
+            if (key == GLFW_KEY_ESCAPE) window.close();
+        };
+        window.onMouseButton = [this](int button, int action, double x, double y) {
+            orbiting = button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+            lastX = x, lastY = y;
+        };
+        window.onCursor = [this](double x, double y) {
+            if (orbiting && scene->hasCamera) orbit->drag(float(x - lastX), float(y - lastY)), moved = true;
+            lastX = x, lastY = y;
+        };
+        window.onScroll = [this](double dy) {
+            if (!ImGui::GetIO().WantCaptureMouse && scene->hasCamera) orbit->scroll(float(dy)), moved = true;
+        };
+    }
+
+    void setStep(int s) { step = std::clamp(s, 1, lab.lastStep()); }
+
+    std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
+
+    void screenshot() {
+        std::string path = options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" +
+                           std::to_string(step) + ".png";
+        saveImage(image->read(), path);
+        std::printf("screenshot: %s\n", path.c_str());
+        std::fflush(stdout);
+    }
+
+    void renderScene(ReloadingProgram& p, Framebuffer& target) {
+        target.bind();
+        Camera camera = moved ? orbit->camera() : scene->camera;
+        renderer->draw(p.program(), step, camera, scene->width, scene->height);
+    }
+
+    void drawPanel() {
+        ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
+        ImGui::SetNextWindowSize(ImVec2(options.lecture ? 420.0f : 340.0f, 0), ImGuiCond_Once);
+        ImGui::Begin(lab.id.c_str());
+        if (options.lecture) ImGui::SetWindowFontScale(1.6f);
+        ImGui::TextWrapped("Step %d/%d: %s", step, lab.lastStep(), lab.steps[size_t(step - 1)].title.c_str());
+        ImGui::TextDisabled("%s", lab.steps[size_t(step - 1)].note.c_str());
+        ImGui::SliderInt("step", &step, 1, lab.lastStep());
+        if (ImGui::BeginCombo("scene", stem().c_str())) {
+            for (size_t i = 0; i < scenes.size(); ++i)
+                if (ImGui::Selectable(fs::path(scenes[i]).stem().c_str(), i == sceneIndex) && i != sceneIndex) {
+                    sceneIndex = i;
+                    loadCurrentScene(0);
+                }
+            ImGui::EndCombo();
+        }
+        for (const LabParam& p : lab.params) ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
+        for (const TextureDesc& t : scene->textures) drawSamplerMenu(t.name);
+        ImGui::Separator();
+        const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
+        ImGui::Text("C: show %s   D: difference", against);
+        ImGui::Text("showing: %s%s", showReference ? against : "yours", showDifference ? " (difference)" : "");
+        if (showDifference) ImGui::SliderFloat("gain", &gain, 1, 64);
+        ImGui::Text("%.2f ms/frame, %dx%d", frameMs, scene->width, scene->height);
+        if (!program->error().empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
+            ImGui::TextWrapped("%s", program->error().c_str());
+            ImGui::PopStyleColor();
+        }
+        ImGui::End();
+    }
+
+    void drawSamplerMenu(const std::string& name) {
+        if (!ImGui::TreeNode(name.c_str())) return;
+        Sampler s = renderer->sampler(name), before = s;
+        auto combo = [](const char* label, GLenum& value, std::initializer_list<GLenum> choices, auto nameOf) {
+            if (!ImGui::BeginCombo(label, nameOf(value))) return;
+            for (GLenum c : choices)
+                if (ImGui::Selectable(nameOf(c), c == value)) value = c;
+            ImGui::EndCombo();
+        };
+        combo("min filter", s.minFilter, {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                          GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR}, filterName);
+        combo("mag filter", s.magFilter, {GL_NEAREST, GL_LINEAR}, filterName);
+        std::initializer_list<GLenum> wraps = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+        combo("wrap s", s.wrapS, wraps, wrapName);
+        combo("wrap t", s.wrapT, wraps, wrapName);
+        ImGui::SliderFloat("anisotropy", &s.anisotropy, 1, std::max(1.0f, maxAnisotropy()));
+        ImGui::SliderFloat("LOD bias", &s.lodBias, -4, 4);
+        if (std::memcmp(&s, &before, sizeof s) != 0) renderer->setSampler(name, s);
+        ImGui::TreePop();
+    }
+
+    void presentImage(int width, int height) {
+        // Letterbox the scene image into the window, keeping its aspect.
+        float scale = std::min(float(width) / float(scene->width), float(height) / float(scene->height));
+        int w = int(float(scene->width) * scale), h = int(float(scene->height) * scale);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width, height);
+        glClearColor(0.08f, 0.08f, 0.09f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glViewport((width - w) / 2, (height - h) / 2, w, h);
+        glDisable(GL_DEPTH_TEST);
+        present.use();
+        GLuint shown = showReference && reference ? referenceImage->colorTexture()
+                       : showReference && golden  ? golden->id()
+                                                  : image->colorTexture();
+        GLuint other = reference ? referenceImage->colorTexture() : golden ? golden->id() : image->colorTexture();
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, shown);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, other);
+        glActiveTexture(GL_TEXTURE0);
+        present.set("image", 0);
+        present.set("reference", 1);
+        present.set("difference", showDifference ? 1 : 0);
+        present.set("gain", gain);
+        square->draw();
+    }
+
+    int loop() {
+        while (!window.shouldClose()) {
+            auto start = std::chrono::steady_clock::now();
+            window.pollEvents();
+            if (program->poll()) std::printf("%s: compiled\n", lab.id.c_str());
+            if (program->error() != lastError) {
+                lastError = program->error();
+                if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
+            }
+            if (reference) reference->poll();
+            if (program->program()) renderScene(*program, *image);
+            if (reference && reference->program()) renderScene(*reference, *referenceImage);
+            int width, height;
+            window.framebufferSize(width, height);
+            presentImage(width, height);
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            if (panel) drawPanel();
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            window.swapBuffers();
+            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            frameMs = frameMs * 0.9 + ms * 0.1;
+        }
+        return 0;
+    }
+};
+
+}  // namespace
+
+int runLab(const RunOptions& options) {
+    const Lab& lab = findLab(options.lab);
+    RunOptions o = options;
+    fs::create_directories(o.screenshotDir);
+    // The window is made before ImGui, and ImGui is shut down before it goes.
+    Runner runner(o, lab);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the student's folder
+    ImGui_ImplGlfw_InitForOpenGL(runner.window.handle(), true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    int status = runner.loop();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return status;
+}
+
+}  // namespace texmap

@@ -1,0 +1,29 @@
+// runner.h: the lab runner window (`texmap run`, `texmap demo`).
+//
+// Draws the lab's scene off-screen at the scene's own size (so what you see
+// is what the grader sees), shows it scaled to the window, and around it a
+// Dear ImGui panel: steps, parameters, each texture's filter / wrap /
+// anisotropy / LOD bias, and the shader's compile error if there is one.
+//
+// Keys: Left/Right or 1-9 step; C compare with the reference (the solution,
+// or the golden image where solutions/ is absent); D amplified difference;
+// S screenshot (PNG of the scene image); R reset camera; H hide the panel;
+// Esc quit. Saving a student file recompiles at once.
+#pragma once
+#include <string>
+
+namespace texmap {
+
+struct RunOptions {
+    std::string lab;
+    std::string scene;  // name in the lab's scenes/, or a path; empty: the first one
+    bool solution = false;
+    std::string shaders;
+    int step = 0;  // 0: the scene's step, else the lab's last
+    std::string screenshotDir = ".";
+    bool lecture = false;  // `texmap demo`: large step titles, solution by default
+};
+
+int runLab(const RunOptions& options);
+
+}  // namespace texmap
