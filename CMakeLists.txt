@@ -47,7 +47,7 @@ add_subdirectory(autograder)
 
 add_executable(texmap framework/cli/main.cpp framework/cli/verbs_framework.cpp ${TEXMAP_LAB_SOURCES})
 target_compile_options(texmap PRIVATE ${TEXMAP_WARNINGS})
-target_link_libraries(texmap PRIVATE texmap_autograder texmap_labs texmap_framework CLI11::CLI11)
+target_link_libraries(texmap PRIVATE texmap_autograder texmap_references texmap_labs texmap_framework CLI11::CLI11)
 
 # The runner test drives the real program in a window.
 target_compile_definitions(runner_test PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")

@@ -1,7 +1,143 @@
+// The autograder's verbs: grade, grade-all, goldens, export-student,
+// mutants and bench-grade.
 #include "verbs.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "batch.h"
+#include "error.h"
+#include "export.h"
+#include "formats.h"
+#include "goldens.h"
+#include "grader.h"
+#include "report_html.h"
 
 namespace texmap {
 
-void addGraderVerbs(CLI::App&, Verbs&) {}
+namespace fs = std::filesystem;
+
+struct GradeArgs {
+    std::string shaders, format = "text", out, report;
+    bool solution = false;
+    GradeOptions options;
+};
+
+static int grade(GradeArgs& a) {
+    std::string dir = a.solution ? projectRoot() + "/solutions" : a.shaders.empty() ? projectRoot() + "/labs" : a.shaders;
+    if (!a.report.empty()) a.options.reportDir = a.report;
+    GradeResult r = gradeSubmission(dir, a.options);
+    if (!a.report.empty()) {
+        writeHtmlReport(r, a.report);
+        std::fprintf(stderr, "report: %s/index.html\n", a.report.c_str());
+    }
+    std::string text = a.format == "text" ? formatText(r, !a.out.size() && isatty(1)) : formatResult(r, a.format);
+    if (a.out.empty()) std::fputs(text.c_str(), stdout);
+    else writeFileAtomic(a.out, text);
+    return 0;  // a low score is not an error: the verdicts say it
+}
+
+// Every known mistake must fail at least one test; the solution must pass all.
+static int mutants(const GradeOptions& options) {
+    int caught = 0, total = 0;
+    GradeResult solution = gradeSubmission(projectRoot() + "/solutions", options);
+    bool solutionPasses = std::all_of(solution.tests.begin(), solution.tests.end(),
+                                      [](const TestResult& t) { return t.verdict == Verdict::Pass; });
+    std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
+                solution.maxScore());
+    for (const auto& labDir : fs::directory_iterator(projectRoot() + "/autograder/mistakes")) {
+        std::vector<fs::path> dirs;
+        for (const auto& m : fs::directory_iterator(labDir.path())) dirs.push_back(m.path());
+        std::sort(dirs.begin(), dirs.end());
+        for (const auto& m : dirs) {
+            GradeOptions o = options;
+            o.labs = {labDir.path().filename().string()};
+            o.matchMistakes = false;
+            // A mistake folder holds the lab's student files: grade it as that lab's submission.
+            fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
+            fs::remove_all(tmp);
+            fs::create_directories(tmp);
+            fs::create_directory_symlink(m, tmp / labDir.path().filename());
+            fs::path copy = tmp / "submission";
+            fs::create_directories(copy / labDir.path().filename());
+            for (const auto& f : fs::directory_iterator(m)) fs::copy_file(f.path(), copy / labDir.path().filename() / f.path().filename());
+            GradeResult r = gradeSubmission(copy.string(), o);
+            fs::remove_all(tmp);
+            std::vector<std::string> failed;
+            for (const auto& t : r.tests)
+                if (t.verdict != Verdict::Pass) failed.push_back(t.id);
+            total++;
+            if (!failed.empty()) caught++;
+            std::printf("  %-12s %-32s %s", labDir.path().filename().c_str(), m.filename().c_str(),
+                        failed.empty() ? "NOT CAUGHT\n" : "caught by");
+            for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
+            if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
+        }
+    }
+    std::printf("mutation score: %d/%d known mistakes caught\n", caught, total);
+    return caught == total && solutionPasses ? 0 : 1;
+}
+
+void addGraderVerbs(CLI::App& app, Verbs& verbs) {
+    auto g = std::make_shared<GradeArgs>();
+    CLI::App* grade = app.add_subcommand("grade", "Grade a submission (default: your own labs/ folder)");
+    grade->add_option("--shaders", g->shaders, "The submission's folder (holds 01-filters/..., or labs/..., or the files)");
+    grade->add_flag("--solution", g->solution, "Grade solutions/ (must score full marks)");
+    grade->add_option("--format", g->format, "Output format")->check(CLI::IsMember({"text", "json", "junit", "gradescope"}));
+    grade->add_option("-o,--out", g->out, "Write the result to this file (atomically) instead of stdout");
+    grade->add_option("--report", g->report, "Write an HTML report with images into this folder");
+    grade->add_option("--lab", g->options.labs, "Grade only this lab (repeatable)");
+    grade->add_option("--backend", g->options.backend, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    grade->get_option("--solution")->excludes("--shaders");
+    verbs.add(grade, [g] { return texmap::grade(*g); });
+
+    auto b = std::make_shared<BatchOptions>();
+    CLI::App* all = app.add_subcommand("grade-all", "Grade a class: one folder per student; resumable");
+    all->add_option("submissions", b->submissions, "Folder with one sub-folder per student")->required();
+    all->add_option("-o,--out", b->out, "Results folder (gradebook.csv, students/NAME/...)")->required();
+    all->add_option("-j,--jobs", b->jobs, "Students graded at once")->check(CLI::Range(1, 64));
+    all->add_flag("--report", b->report, "An HTML report per student");
+    all->add_option("--backend", b->grade.backend, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    verbs.add(all, [b] {
+        BatchSummary s = gradeAll(*b);
+        std::printf("%d graded, %d unchanged and reused, %d failed, %.1f s; gradebook: %s/gradebook.csv\n", s.graded,
+                    s.reused, s.failed, s.seconds, b->out.c_str());
+        return s.failed ? 1 : 0;
+    });
+
+    auto gold = std::make_shared<std::pair<bool, std::string>>(false, "auto");
+    auto goldLabs = std::make_shared<std::vector<std::string>>();
+    CLI::App* goldens = app.add_subcommand("goldens", "Render the golden images from solutions/ (or --check them)");
+    goldens->add_flag("--check", gold->first, "Only report goldens that are missing or stale");
+    goldens->add_option("--backend", gold->second, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    goldens->add_option("--lab", *goldLabs, "Only this lab (repeatable)");
+    verbs.add(goldens, [gold, goldLabs] {
+        if (gold->first) {
+            auto stale = staleGoldens();
+            for (const auto& s : stale) std::printf("stale: %s\n", s.c_str());
+            std::printf("%s\n", stale.empty() ? "goldens are up to date" : "run `texmap goldens` to remake them");
+            return stale.empty() ? 0 : 1;
+        }
+        std::printf("%d golden images written\n", makeGoldens(gold->second, *goldLabs));
+        return 0;
+    });
+
+    auto out = std::make_shared<std::string>();
+    CLI::App* ex = app.add_subcommand("export-student", "Write the repository students receive (no solutions, no hidden tests)");
+    ex->add_option("outdir", *out, "An empty or new folder outside this repository")->required();
+    verbs.add(ex, [out] {
+        ExportSummary s = exportStudent(*out);
+        std::printf("%s: %d files, %d hidden tests left out\n", out->c_str(), s.files, s.hiddenTests);
+        return 0;
+    });
+
+    auto mo = std::make_shared<GradeOptions>();
+    CLI::App* mu = app.add_subcommand("mutants", "Grade every known mistake: each must fail a test (mutation score)");
+    verbs.add(mu, [mo] { return mutants(*mo); });
+}
 
 }  // namespace texmap

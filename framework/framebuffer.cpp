@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,10 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, bool depth)
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                     " is out of range (1 to 16384)");
+    // The colour texture is bound only while it is made: whatever texture the
+    // active unit held before is bound again below.
+    GLint previous = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glGenTextures(1, &color_);
@@ -24,6 +29,7 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, bool depth)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+    glBindTexture(GL_TEXTURE_2D, GLuint(previous));
     if (depth) {
         glGenRenderbuffers(1, &depth_);
         glBindRenderbuffer(GL_RENDERBUFFER, depth_);
@@ -33,7 +39,9 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, bool depth)
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         release();
-        throw Error("framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%04x", status);
+        throw Error(std::string("framebuffer incomplete (status ") + hex + ")");
     }
     glViewport(0, 0, width, height);
     TEXMAP_GL_CHECK();

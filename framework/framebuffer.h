@@ -11,6 +11,8 @@ enum class ColorFormat { RGBA8, RGBA32F };
 
 class Framebuffer {
 public:
+    // Leaves the new framebuffer bound (and the viewport set); the active
+    // texture unit keeps the texture it had.
     Framebuffer(int width, int height, ColorFormat format, bool depth);
     ~Framebuffer();
     Framebuffer(Framebuffer&& other) noexcept;

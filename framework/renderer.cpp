@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include <algorithm>
+
 #include "error.h"
 #include "framebuffer.h"
 #include "procedural.h"
@@ -35,7 +37,19 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
     }
     for (const PictureDesc& p : scene.pictures) useTexture(p.texture);
     for (const LabParam& p : lab.params) params_[p.name] = p.value;
-    for (const auto& [name, param] : scene.params) params_[name] = float(param.value);
+    for (const auto& [name, param] : scene.params) {
+        auto known = std::find_if(lab.params.begin(), lab.params.end(), [&](const LabParam& p) { return p.name == name; });
+        std::string where_ = where(scene.path, param.pos.line, param.pos.column);
+        if (known == lab.params.end()) {
+            std::string names;
+            for (const LabParam& p : lab.params) names += " " + p.name;
+            throw Error(where_ + "lab " + lab.id + " has no parameter '" + name + "' (it has:" + names + ")");
+        }
+        if (param.value < known->lo || param.value > known->hi)
+            throw Error(where_ + "params." + name + " must be between " + std::to_string(known->lo) + " and " +
+                        std::to_string(known->hi));
+        params_[name] = float(param.value);
+    }
     stats_.depth = scene.depth;
 }
 
@@ -92,6 +106,7 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
             program.setIfActive((name + "Filter").c_str(), glm::ivec2(int(s.minFilter), int(s.magFilter)));
             program.setIfActive((name + "Border").c_str(), s.border);
             program.setIfActive((name + "LodBias").c_str(), s.lodBias);
+            program.setIfActive((name + "Levels").c_str(), slot.texture.levels());
         }
         if (lab_.setUniforms) lab_.setUniforms(program, DrawState{scene_, object, world2eye, eye2clip, step});
         meshes_.at(object.mesh)->draw();

@@ -7,8 +7,9 @@
 //   mat4 model2world, world2eye, eye2clip; mat3 normal2world, texMatrix;
 //   vec3 eyeWorld, lightWorld, lightColor; int step; vec2 viewportSize;
 //   per texture NAME: sampler2D NAME, ivec2 NAMEWrap (GL_REPEAT, ... as ints),
-//   ivec2 NAMEFilter (min, mag), vec4 NAMEBorder, float NAMELodBias;
-//   per [params] entry or lab parameter: float NAME.
+//   ivec2 NAMEFilter (min, mag), vec4 NAMEBorder, float NAMELodBias,
+//   int NAMELevels (mip levels that exist: 1 unless the min filter uses mipmaps);
+//   per lab parameter: float NAME (a scene's [params] may set only these).
 #pragma once
 #include <map>
 #include <memory>

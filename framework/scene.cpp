@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <toml++/toml.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -34,9 +35,11 @@ public:
         if (!n) return fallback;
         std::optional<double> v = n->value<double>();
         if (!v || n->is_boolean()) fail(*n, context_ + key + " must be a number");
-        if (!(*v >= lo && *v <= hi))
-            fail(*n, context_ + key + " = " + std::to_string(*v) + " is out of range [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        if (!(*v >= lo && *v <= hi)) {
+            char range[128];
+            std::snprintf(range, sizeof range, " = %g is out of range [%g, %g]", *v, lo, hi);
+            fail(*n, context_ + key + range);
+        }
         return *v;
     }
     int integer(const char* key, int fallback, int lo, int hi) {
@@ -53,7 +56,7 @@ public:
     std::string string(const char* key, const std::string& fallback, bool required = false) {
         const toml::node* n = node(key);
         if (!n) {
-            if (required) failHere(context_ + "missing required key '" + key + "'");
+            if (required) failHere("missing required key '" + context_ + key + "'");
             return fallback;
         }
         if (!n->is_string()) fail(*n, context_ + key + " must be a string");
@@ -279,7 +282,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
             for (const toml::node& e : *a) {
                 std::optional<std::string> name = e.value<std::string>();
                 if (!name || !scene.texture(*name))
-                    r.fail(e, "object.textures: no [[texture]] named '" + name.value_or("?") + "' above");
+                    r.fail(e, (name ? "object.textures: no [[texture]] named '" + *name + "'" : std::string("object.textures must hold texture names")));
                 o.textures.push_back(*name);
             }
         }
@@ -293,7 +296,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
         p.name = r.string("name", "picture");
         p.texture = r.string("texture", "", true);
         if (!scene.texture(p.texture))
-            r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "' above");
+            r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "'");
         p.origin = r.vec<3>("origin", p.origin);
         p.axisX = r.vec<3>("axis_x", p.axisX);
         p.axisY = r.vec<3>("axis_y", p.axisY);

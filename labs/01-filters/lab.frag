@@ -9,16 +9,13 @@ uniform ivec2 tex1Wrap;
 uniform ivec2 tex1Filter;  // (min, mag)
 uniform vec4 tex1Border;
 uniform float tex1LodBias;
+uniform int tex1Levels;  // mip levels that exist: 1 unless tex1's min filter uses mipmaps
 uniform int step;
 uniform vec2 viewportSize;
 uniform float useTex2;   // 1: multiply by tex2, as the lecture's shader does
 uniform float diffGain;  // how much the difference view amplifies
 uniform float split;     // where the side-by-side view splits, 0..1
 
-int lastLevelOf(sampler2D t) {
-    ivec2 size = textureSize(t, 0);
-    return int(floor(log2(float(max(size.x, size.y)))));
-}
 
 // Your samplers, put together the way GL does for tex1's min and mag filters.
 vec4 yourSampler(vec2 uv) {
@@ -34,7 +31,7 @@ vec4 yourSampler(vec2 uv) {
         return f == NEAREST ? sampleNearest(tex1, uv, 0, tex1Wrap, tex1Border)
                             : sampleBilinear(tex1, uv, 0, tex1Wrap, tex1Border);
     }
-    int last = lastLevelOf(tex1);
+    int last = tex1Levels - 1;
     if (minFilter == LINEAR_MIPMAP_LINEAR)
         return sampleTrilinear(tex1, uv, lambda, last, tex1Wrap, tex1Border);
     if (minFilter == NEAREST_MIPMAP_LINEAR) {
@@ -61,7 +58,7 @@ void main() {
     if (step == 1) color = hardware;
     else if (step == 2) color = sampleNearest(tex1, uv, 0, tex1Wrap, tex1Border);
     else if (step == 3) color = sampleBilinear(tex1, uv, 0, tex1Wrap, tex1Border);
-    else if (step == 4) color = sampleTrilinear(tex1, uv, lambda, lastLevelOf(tex1), tex1Wrap, tex1Border);
+    else if (step == 4) color = sampleTrilinear(tex1, uv, lambda, tex1Levels - 1, tex1Wrap, tex1Border);
     else if (step == 5) color = yours;
     else if (step == 6) color = gl_FragCoord.x < split * viewportSize.x ? hardware : yours;
     else color = vec4(min(abs(hardware - yours).rgb * diffGain, vec3(1.0)), 1.0);

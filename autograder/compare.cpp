@@ -1,0 +1,96 @@
+#include "compare.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace texmap {
+
+namespace {
+
+// Pixels as float RGBA rows, top first; NaN kept as NaN.
+struct Pixels {
+    int w = 0, h = 0;
+    std::vector<float> v;
+    explicit Pixels(const OIIO::ImageBuf& image) : w(image.spec().width), h(image.spec().height) {
+        v.resize(size_t(w) * size_t(h) * 4);
+        OIIO::ImageBuf rgba = image;
+        if (image.nchannels() != 4) {
+            int order[4] = {0, 1, 2, -1};
+            float fill[4] = {0, 0, 0, 1};
+            rgba = OIIO::ImageBufAlgo::channels(image, 4, order, fill);
+        }
+        rgba.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, v.data());
+    }
+    const float* at(int x, int y) const { return &v[(size_t(y) * size_t(w) + size_t(x)) * 4]; }
+};
+
+// Largest channel difference; NaN against anything counts as the worst error.
+double pixelError(const float* a, const float* b) {
+    double e = 0;
+    for (int c = 0; c < 4; ++c) {
+        double d = std::fabs(double(a[c]) - double(b[c]));
+        if (!std::isfinite(d)) return 1e9;
+        e = std::max(e, d);
+    }
+    return e;
+}
+
+double bestInNeighbourhood(const Pixels& from, const Pixels& to, int x, int y) {
+    double best = 1e9;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            int nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= to.w || ny >= to.h) continue;
+            best = std::min(best, pixelError(from.at(x, y), to.at(nx, ny)));
+        }
+    return best;
+}
+
+}  // namespace
+
+ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, double fail) {
+    ImageComparison c;
+    Pixels a(yours), b(golden);
+    if (a.w != b.w || a.h != b.h) {
+        c.sizeMismatch = true;
+        c.failed = c.pixels = 1;
+        c.maxError = c.maxNeighbourhoodError = 1;
+        return c;
+    }
+    c.pixels = long(a.w) * a.h;
+    double sum = 0, sumSquares = 0;
+    for (int y = 0; y < a.h; ++y)
+        for (int x = 0; x < a.w; ++x) {
+            double plain = pixelError(a.at(x, y), b.at(x, y));
+            if (plain >= 1e9) c.nonFinite++, plain = 1;
+            sum += plain, sumSquares += plain * plain;
+            c.maxError = std::max(c.maxError, plain);
+            double e = plain <= fail ? plain
+                                     : std::max(bestInNeighbourhood(a, b, x, y), bestInNeighbourhood(b, a, x, y));
+            if (e > c.maxNeighbourhoodError) c.maxNeighbourhoodError = e, c.worstX = x, c.worstY = y;
+            if (e > fail) c.failed++;
+        }
+    c.meanError = sum / double(c.pixels);
+    double rms = std::sqrt(sumSquares / double(c.pixels));
+    c.psnr = rms > 0 ? 20 * std::log10(1.0 / rms) : 99;
+    return c;
+}
+
+bool passes(const ImageComparison& c, double failPercent, double hardFail) {
+    return !c.sizeMismatch && c.nonFinite == 0 && c.failedPercent() <= failPercent &&
+           c.maxNeighbourhoodError <= hardFail;
+}
+
+OIIO::ImageBuf differenceImage(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, float gain) {
+    OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(yours, golden);
+    d = OIIO::ImageBufAlgo::mul(d, gain);
+    d = OIIO::ImageBufAlgo::clamp(d, 0.0f, 1.0f);
+    int order[4] = {0, 1, 2, -1};
+    float fill[4] = {0, 0, 0, 1};
+    return OIIO::ImageBufAlgo::channels(d, 4, order, fill);
+}
+
+}  // namespace texmap

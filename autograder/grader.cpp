@@ -1,0 +1,231 @@
+#include "grader.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "error.h"
+#include "submission.h"
+
+namespace texmap {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const char* kVerdicts[] = {"pass", "fail", "compile-error", "timeout", "crash", "missing"};
+
+// Reads JSON lines from a worker, each within its deadline.
+class WorkerPipe {
+public:
+    WorkerPipe(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
+    ~WorkerPipe() { stop(); }
+
+    // The next event, or null on timeout or end of stream (then `timedOut` says which).
+    nlohmann::json next(double seconds, bool& timedOut) {
+        timedOut = false;
+        auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+        while (true) {
+            size_t newline = buffer_.find('\n');
+            if (newline != std::string::npos) {
+                std::string line = buffer_.substr(0, newline);
+                buffer_.erase(0, newline + 1);
+                try {
+                    return nlohmann::json::parse(line);
+                } catch (const std::exception&) {
+                    return nullptr;  // a corrupt line: treat the worker as crashed
+                }
+            }
+            int left = int(std::chrono::duration<double, std::milli>(deadline - Clock::now()).count());
+            if (left <= 0) return timedOut = true, nullptr;
+            pollfd p{fd_, POLLIN, 0};
+            int ready = poll(&p, 1, left);
+            if (ready == 0) continue;
+            if (ready < 0 && errno == EINTR) continue;
+            char chunk[4096];
+            ssize_t n = read(fd_, chunk, sizeof chunk);
+            if (n <= 0) return nullptr;
+            buffer_.append(chunk, size_t(n));
+        }
+    }
+
+    // Kills the worker if it is still running; returns how it ended.
+    std::string stop() {
+        if (pid_ <= 0) return "";
+        int status = 0;
+        if (waitpid(pid_, &status, WNOHANG) == 0) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, &status, 0);
+        }
+        pid_ = -1;
+        close(fd_);
+        if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL)
+            return std::string("the renderer crashed (") + strsignal(WTERMSIG(status)) + ")";
+        return "";
+    }
+
+private:
+    pid_t pid_;
+    int fd_;
+    std::string buffer_;
+};
+
+TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string& output) {
+    TestResult r;
+    r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
+    r.maxScore = s.points, r.verdict = v, r.output = output;
+    return r;
+}
+
+void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, const GradeOptions& options,
+              GradeResult& out) {
+    size_t next = 0;
+    while (next < plan.tests.size()) {
+        int fds[2];
+        if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
+        std::fflush(stdout), std::fflush(stderr);
+        pid_t pid = fork();
+        if (pid < 0) throw Error("cannot start a grading worker");
+        if (pid == 0) {
+            close(fds[0]);
+            runWorker(lab, plan, shaderDir, next, fds[1], options);
+        }
+        close(fds[1]);
+        WorkerPipe worker(pid, fds[0]);
+        bool timedOut = false;
+        nlohmann::json e = worker.next(options.setupSeconds, timedOut);
+        if (e.is_object() && e.contains("compile_error")) {
+            for (; next < plan.tests.size(); ++next)
+                out.tests.push_back(blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
+            return;
+        }
+        if (!e.is_object() || !e.contains("ready")) {
+            std::string why = timedOut ? "compiling and setting up took longer than " + std::to_string(int(options.setupSeconds)) + " s"
+                                       : worker.stop();
+            if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
+            for (; next < plan.tests.size(); ++next)
+                out.tests.push_back(blank(lab, plan.tests[next], timedOut ? Verdict::Timeout : Verdict::Crash,
+                                          why.empty() ? "the renderer stopped before any test ran" : why));
+            return;
+        }
+        if (out.renderer.empty()) out.renderer = e["ready"].get<std::string>();
+        while (next < plan.tests.size()) {
+            const TestSpec& spec = plan.tests[next];
+            e = worker.next(5, timedOut);  // "start" comes at once
+            if (e.is_object() && e.contains("start")) e = worker.next(spec.timeLimit, timedOut);
+            if (e.is_object() && e.contains("result")) {
+                out.tests.push_back(testFromJson(e["result"]));
+                next++;
+                continue;
+            }
+            // Timed out or died: this test gets the verdict, a new worker takes the rest.
+            std::string why = worker.stop();
+            out.tests.push_back(blank(lab, spec, timedOut ? Verdict::Timeout : Verdict::Crash,
+                                      timedOut ? "took longer than " + std::to_string(spec.timeLimit).substr(0, 4) +
+                                                     " s (an endless loop in a shader?)"
+                                               : (why.empty() ? "the renderer died during this test" : why)));
+            next++;
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+const char* verdictName(Verdict v) { return kVerdicts[int(v)]; }
+
+Verdict parseVerdict(const std::string& name) {
+    for (int i = 0; i < 6; ++i)
+        if (name == kVerdicts[i]) return Verdict(i);
+    throw Error("unknown verdict '" + name + "'");
+}
+
+double GradeResult::score() const {
+    double s = 0;
+    for (const auto& t : tests) s += t.score;
+    return s;
+}
+
+double GradeResult::maxScore() const {
+    double s = 0;
+    for (const auto& t : tests) s += t.maxScore;
+    return s;
+}
+
+nlohmann::json toJson(const TestResult& t) {
+    return {{"lab", t.lab},       {"id", t.id},          {"kind", t.kind},       {"name", t.name},
+            {"visibility", t.visibility}, {"score", t.score}, {"max_score", t.maxScore}, {"seconds", t.seconds},
+            {"verdict", verdictName(t.verdict)}, {"output", t.output}, {"metrics", t.metrics}};
+}
+
+TestResult testFromJson(const nlohmann::json& j) {
+    TestResult t;
+    t.lab = j.at("lab"), t.id = j.at("id"), t.kind = j.at("kind"), t.name = j.at("name");
+    t.visibility = j.at("visibility"), t.score = j.at("score"), t.maxScore = j.at("max_score");
+    t.seconds = j.at("seconds"), t.verdict = parseVerdict(j.at("verdict")), t.output = j.at("output");
+    t.metrics = j.value("metrics", nlohmann::json::object());
+    return t;
+}
+
+nlohmann::json toJson(const GradeResult& r) {
+    nlohmann::json tests = nlohmann::json::array();
+    for (const auto& t : r.tests) tests.push_back(toJson(t));
+    return {{"submission", r.submission}, {"hash", r.hash},       {"renderer", r.renderer}, {"score", r.score()},
+            {"max_score", r.maxScore()},  {"seconds", r.seconds}, {"ignored", r.ignored},   {"notes", r.notes},
+            {"tests", tests}};
+}
+
+GradeResult gradeFromJson(const nlohmann::json& j) {
+    GradeResult r;
+    r.submission = j.at("submission"), r.hash = j.at("hash"), r.renderer = j.value("renderer", "");
+    r.seconds = j.at("seconds"), r.ignored = j.at("ignored").get<std::vector<std::string>>();
+    r.notes = j.at("notes").get<std::vector<std::string>>();
+    for (const auto& t : j.at("tests")) r.tests.push_back(testFromJson(t));
+    return r;
+}
+
+GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options) {
+    auto t0 = Clock::now();
+    std::vector<TestPlan> plans = loadPlans(projectRoot());
+    std::vector<const Lab*> labs;
+    std::vector<const TestPlan*> chosen;
+    for (const TestPlan& plan : plans) {
+        if (!options.labs.empty() &&
+            std::find(options.labs.begin(), options.labs.end(), plan.lab) == options.labs.end())
+            continue;
+        labs.push_back(&findLab(plan.lab));
+        chosen.push_back(&plan);
+    }
+    if (labs.empty()) throw Error("nothing to grade: no test plan in " + projectRoot() + "/autograder/plans matches");
+    Submission sub = collectSubmission(dir, labs, std::filesystem::temp_directory_path().string());
+    GradeResult result;
+    result.submission = dir, result.hash = sub.hash, result.ignored = sub.ignored, result.notes = sub.notes;
+    try {
+        for (size_t i = 0; i < labs.size(); ++i) {
+            auto missing = sub.missing.find(labs[i]->id);
+            if (missing != sub.missing.end()) {
+                std::string files;
+                for (const auto& f : missing->second) files += (files.empty() ? "" : ", ") + f;
+                for (const TestSpec& s : chosen[i]->tests)
+                    result.tests.push_back(blank(*labs[i], s, Verdict::Missing,
+                                                 "not found in the submission: " + files + " (looked in " +
+                                                     labs[i]->id + "/, labs/" + labs[i]->id + "/ and the top folder)"));
+                continue;
+            }
+            gradeLab(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, result);
+        }
+    } catch (...) {
+        removeStaging(sub);
+        throw;
+    }
+    removeStaging(sub);
+    result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+}
+
+}  // namespace texmap

@@ -1,0 +1,90 @@
+#include "plan.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "error.h"
+#include "program.h"
+
+namespace texmap {
+
+std::string TestSpec::id() const { return kind + ":" + name + (step ? "@" + std::to_string(step) : ""); }
+
+double TestPlan::maxScore() const {
+    double sum = 0;
+    for (const auto& t : tests) sum += t.points;
+    return sum;
+}
+
+std::string planPath(const std::string& root, const std::string& lab) {
+    return root + "/autograder/plans/" + lab + ".toml";
+}
+
+TestPlan loadPlan(const std::string& path) {
+    TestPlan plan;
+    plan.path = path;
+    toml::table root;
+    auto failAt = [&](const toml::source_region& at, const std::string& message) -> void {
+        throw Error(where(path, int(at.begin.line), int(at.begin.column)) + message);
+    };
+    try {
+        root = toml::parse(readTextFile(path), path);
+    } catch (const toml::parse_error& e) {
+        failAt(e.source(), std::string(e.description()));
+    }
+    plan.lab = root["lab"].value_or(std::string());
+    if (plan.lab.empty()) failAt(root.source(), "the plan needs lab = \"NN-name\"");
+    double defaultTime = root["time_limit"].value_or(10.0);
+    for (const char* kind : {"image", "function"}) {
+        const toml::array* list = root[kind].as_array();
+        if (root[kind] && !list) failAt(root[kind].node()->source(), std::string("write tests as [[") + kind + "]]");
+        if (!list) continue;
+        for (const toml::node& n : *list) {
+            const toml::table* t = n.as_table();
+            if (!t) failAt(n.source(), "each test must be a table");
+            TestSpec s;
+            s.kind = kind;
+            s.line = int(t->source().begin.line);
+            s.name = (*t)[std::string(kind) == "image" ? "scene" : "name"].value_or(std::string());
+            if (s.name.empty()) failAt(t->source(), std::string(kind) == "image" ? "missing scene" : "missing name");
+            s.step = (*t)["step"].value_or(0);
+            s.points = (*t)["points"].value_or(1.0);
+            s.visibility = (*t)["visibility"].value_or(std::string("visible"));
+            s.timeLimit = (*t)["time_limit"].value_or(defaultTime);
+            s.fail = (*t)["fail"].value_or(s.fail);
+            s.failPercent = (*t)["failpercent"].value_or(s.failPercent);
+            s.hardFail = (*t)["hardfail"].value_or(s.hardFail);
+            s.tolerance = (*t)["tolerance"].value_or(0.0);
+            s.hint = (*t)["hint"].value_or(std::string());
+            const std::vector<std::string> visibilities = {"visible", "hidden", "after_due_date", "after_published"};
+            if (std::find(visibilities.begin(), visibilities.end(), s.visibility) == visibilities.end())
+                failAt(t->source(), "visibility must be visible, hidden, after_due_date or after_published");
+            if (!(s.points >= 0) || !(s.timeLimit > 0) || s.timeLimit > 120)
+                failAt(t->source(), "points must be >= 0 and time_limit between 0 and 120 seconds");
+            for (auto&& [key, value] : *t) {
+                static const std::vector<std::string> known = {"scene", "name", "step", "points", "visibility",
+                                                                "time_limit", "fail", "failpercent", "hardfail",
+                                                                "tolerance", "hint"};
+                if (std::find(known.begin(), known.end(), std::string(key.str())) == known.end())
+                    failAt(key.source(), "unknown key '" + std::string(key.str()) + "'");
+            }
+            plan.tests.push_back(s);
+        }
+    }
+    return plan;
+}
+
+std::vector<TestPlan> loadPlans(const std::string& root) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(root + "/autograder/plans", ec))
+        if (e.path().extension() == ".toml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    std::vector<TestPlan> plans;
+    for (const auto& f : files) plans.push_back(loadPlan(f));
+    return plans;
+}
+
+}  // namespace texmap

@@ -1,0 +1,105 @@
+#include "submission.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "error.h"
+
+namespace texmap {
+
+namespace fs = std::filesystem;
+
+std::string hashBytes(const std::string& bytes, const std::string& seed) {
+    unsigned long long h = 1469598103934665603ull;
+    for (const std::string* s : {&seed, &bytes})
+        for (unsigned char c : *s) h = (h ^ c) * 1099511628211ull;
+    char out[17];
+    std::snprintf(out, sizeof out, "%016llx", h);
+    return out;
+}
+
+std::string hashFiles(const std::vector<std::string>& paths) {
+    std::string all;
+    for (const auto& p : paths) {
+        std::ifstream in(p, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        all += p.substr(p.find_last_of('/') + 1) + '\0' + hashBytes(bytes) + '\0';
+    }
+    return hashBytes(all);
+}
+
+// Reads `path` if it is a regular file (not a link), small and text.
+// Returns false and sets `why` otherwise.
+static bool readStudentFile(const fs::path& path, std::string& bytes, std::string& why) {
+    struct stat st;
+    if (lstat(path.c_str(), &st) != 0) return false;  // simply absent
+    if (S_ISLNK(st.st_mode)) return why = "is a symbolic link; submit the file itself", false;
+    if (!S_ISREG(st.st_mode)) return why = "is not a regular file", false;
+    if (size_t(st.st_size) > kMaxStudentFileBytes)
+        return why = "is " + std::to_string(st.st_size) + " bytes, over the limit of " +
+                     std::to_string(kMaxStudentFileBytes), false;
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), {});
+    if (bytes.find('\0') != std::string::npos) return why = "is binary, not GLSL text", false;
+    return true;
+}
+
+Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
+                             const std::string& stagingRoot) {
+    Submission sub;
+    sub.source = dir;
+    if (!fs::is_directory(dir)) throw Error(where(dir) + "no such submission folder");
+    std::string pattern = stagingRoot + "/texmap-submission-XXXXXX";
+    fs::create_directories(stagingRoot);
+    if (!mkdtemp(pattern.data())) throw Error(where(stagingRoot) + "cannot make a staging folder");
+    sub.staging = pattern;
+    std::set<std::string> used;
+    std::string all;
+    for (const Lab* lab : labs) {
+        fs::create_directories(sub.staging + "/" + lab->id);
+        for (const std::string& file : lab->studentFiles) {
+            bool found = false;
+            for (const fs::path& candidate : {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file,
+                                             fs::path(dir) / file}) {
+                std::string bytes, why;
+                if (readStudentFile(candidate, bytes, why)) {
+                    std::ofstream(sub.staging + "/" + lab->id + "/" + file, std::ios::binary) << bytes;
+                    used.insert(fs::relative(candidate, dir).string());
+                    all += lab->id + "/" + file + '\0' + hashBytes(bytes) + '\0';
+                    found = true;
+                    break;
+                }
+                if (!why.empty()) {
+                    sub.notes.push_back(fs::relative(candidate, dir).string() + " " + why);
+                    used.insert(fs::relative(candidate, dir).string());
+                }
+            }
+            if (!found) sub.missing[lab->id].push_back(file);
+        }
+    }
+    sub.hash = hashBytes(all);
+    // Everything else is listed, never read; links are not followed.
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::none, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (ec) break;
+        std::string rel = fs::relative(it->path(), dir, ec).string();
+        if (it->is_directory() && !it->is_symlink()) continue;
+        if (!used.count(rel) && sub.ignored.size() < 1000) sub.ignored.push_back(rel);
+    }
+    std::sort(sub.ignored.begin(), sub.ignored.end());
+    return sub;
+}
+
+void removeStaging(const Submission& submission) {
+    std::error_code ignored;
+    if (!submission.staging.empty()) fs::remove_all(submission.staging, ignored);
+}
+
+}  // namespace texmap

@@ -1,0 +1,36 @@
+// submission.h: reading a submission without trusting it. Only the files a
+// lab expects are read, only if they are regular files (a symbolic link,
+// say into solutions/, is refused), only up to a size limit, and only if
+// they are text. They are copied into a private folder that the grader then
+// compiles from; everything else is listed as ignored.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lab.h"
+
+namespace texmap {
+
+constexpr size_t kMaxStudentFileBytes = 256 * 1024;
+
+struct Submission {
+    std::string source;   // the folder as given
+    std::string staging;  // private copy: staging/<lab>/<file>
+    std::map<std::string, std::vector<std::string>> missing;  // lab -> files not found or refused
+    std::vector<std::string> notes;    // why a file was refused, for the student
+    std::vector<std::string> ignored;  // other paths in the submission (relative)
+    std::string hash;  // of every accepted file's name and bytes
+};
+
+// Looks for each lab's student files at DIR/<lab>/<file>, DIR/labs/<lab>/<file>
+// and DIR/<file>. Creates the staging folder under `stagingRoot`.
+Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
+                             const std::string& stagingRoot);
+void removeStaging(const Submission& submission);
+
+// FNV-1a, 64 bits, as 16 hex digits: a content key for caching, not security.
+std::string hashBytes(const std::string& bytes, const std::string& seed = "");
+std::string hashFiles(const std::vector<std::string>& paths);  // names and contents
+
+}  // namespace texmap

@@ -1,0 +1,264 @@
+// The grading worker: a child process that renders and probes one lab's
+// submission. It reports over a pipe, one JSON line per event:
+//   {"ready": renderer}          context made and programs compiled
+//   {"compile_error": message}   the student's files do not compile
+//   {"start": i}                 test i begins (the parent starts its clock)
+//   {"result": {...}}            test i is done
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "compare.h"
+#include "context.h"
+#include "framebuffer.h"
+#include "functions.h"
+#include "grader.h"
+#include "renderer.h"
+
+namespace texmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+void send(int fd, const nlohmann::json& j) {
+    std::string line = j.dump() + "\n";
+    for (size_t done = 0; done < line.size();) {
+        ssize_t n = write(fd, line.data() + done, line.size() - done);
+        if (n <= 0) _exit(3);  // the parent is gone
+        done += size_t(n);
+    }
+}
+
+struct Mistake {
+    std::string name, dir, hint;
+};
+
+std::vector<Mistake> loadMistakes(const Lab& lab) {
+    std::vector<Mistake> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/mistakes/" + lab.id, ec)) {
+        if (!e.is_directory()) continue;
+        Mistake m{e.path().filename().string(), e.path().string(), ""};
+        try {
+            m.hint = readTextFile(m.dir + "/hint.txt");
+            while (!m.hint.empty() && (m.hint.back() == '\n' || m.hint.back() == ' ')) m.hint.pop_back();
+        } catch (const Error&) {
+            continue;  // a mistake without a hint helps nobody
+        }
+        out.push_back(m);
+    }
+    std::sort(out.begin(), out.end(), [](const Mistake& a, const Mistake& b) { return a.name < b.name; });
+    return out;
+}
+
+std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, pattern, a, b, c);
+    return buf;
+}
+
+// Share of pixels that are the TODO placeholder's magenta.
+double placeholderShare(const OIIO::ImageBuf& image) {
+    long magenta = 0, all = 0;
+    for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p, ++all)
+        if (p[0] > 0.9f && p[1] < 0.1f && p[2] > 0.9f) magenta++;
+    return all ? double(magenta) / double(all) : 0;
+}
+
+class Worker {
+public:
+    Worker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, int fd, const GradeOptions& options)
+        : lab_(lab), plan_(plan), shaderDir_(shaderDir), fd_(fd), options_(options) {}
+
+    [[noreturn]] void run(size_t from) {
+        try {
+            context_ = createHeadless(parseBackend(options_.backend));
+        } catch (const Error& e) {
+            send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});
+            _exit(2);
+        }
+        try {
+            program_ = loadProgram(lab_.programFiles(shaderDir_));
+        } catch (const Error& e) {
+            send(fd_, {{"compile_error", e.what()}});
+            _exit(0);
+        }
+        if (options_.matchMistakes) mistakes_ = loadMistakes(lab_);
+        send(fd_, {{"ready", context_->info().renderer}});
+        for (size_t i = from; i < plan_.tests.size(); ++i) {
+            send(fd_, {{"start", i}});
+            auto t0 = std::chrono::steady_clock::now();
+            TestResult r;
+            try {
+                r = plan_.tests[i].kind == "image" ? imageTest(plan_.tests[i]) : functionTest(plan_.tests[i]);
+            } catch (const ShaderError& e) {
+                r = result(plan_.tests[i], Verdict::CompileError, e.what());
+            } catch (const Error& e) {
+                r = result(plan_.tests[i], Verdict::Crash, std::string("grader error: ") + e.what());
+            }
+            r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            send(fd_, {{"result", toJson(r)}});
+        }
+        _exit(0);
+    }
+
+private:
+    const Lab& lab_;
+    const TestPlan& plan_;
+    std::string shaderDir_;
+    int fd_;
+    GradeOptions options_;
+    std::unique_ptr<HeadlessContext> context_;
+    Program program_;
+    std::vector<Mistake> mistakes_;
+    std::map<std::string, Program> mistakePrograms_;
+
+    TestResult result(const TestSpec& s, Verdict v, const std::string& output) const {
+        TestResult r;
+        r.lab = lab_.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
+        r.maxScore = s.points, r.verdict = v, r.output = output;
+        r.score = v == Verdict::Pass ? s.points : 0;
+        return r;
+    }
+
+    OIIO::ImageBuf render(Program& program, Scene scene, int step) {
+        scene.format = ColorFormat::RGBA32F;  // so NaN and Inf survive to be counted
+        return renderScene(scene, lab_, program, step);
+    }
+
+    Program* mistakeProgram(const Mistake& m) {
+        auto it = mistakePrograms_.find(m.name);
+        if (it != mistakePrograms_.end()) return it->second ? &it->second : nullptr;
+        Program p;
+        try {
+            p = loadProgram(lab_.programFiles(m.dir));
+        } catch (const Error&) {
+        }
+        return &(mistakePrograms_[m.name] = std::move(p));
+    }
+
+    TestResult imageTest(const TestSpec& s) {
+        std::string scenePath = lab_.folder() + "/scenes/" + s.name + ".toml";
+        Scene scene = loadScene(scenePath);
+        int step = s.step ? s.step : (scene.step ? scene.step : lab_.lastStep());
+        std::string goldenPath = projectRoot() + "/autograder/golden/" + lab_.id + "/" + s.name +
+                                 (s.step ? "@" + std::to_string(s.step) : "") + ".png";
+        if (!fs::is_regular_file(goldenPath))
+            return result(s, Verdict::Crash, goldenPath + " is missing: the instructor must run `texmap goldens`");
+        OIIO::ImageBuf golden = loadImage(goldenPath);
+        OIIO::ImageBuf yours = render(program_, scene, step);
+        ImageComparison c = compareImages(yours, golden, s.fail);
+        bool ok = passes(c, s.failPercent, s.hardFail);
+        TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");
+        r.metrics = {{"failed_percent", c.failedPercent()}, {"fail", s.fail},          {"allowed_percent", s.failPercent},
+                     {"max_error", c.maxNeighbourhoodError}, {"hard_fail", s.hardFail}, {"mean_error", c.meanError},
+                     {"psnr", c.psnr},                       {"non_finite", c.nonFinite}, {"step", step}};
+        if (!options_.reportDir.empty()) {
+            std::string base = options_.reportDir + "/" + lab_.id + "/" + s.name + (s.step ? "@" + std::to_string(s.step) : "");
+            saveImage(yours, base + "-yours.png");
+            saveImage(golden, base + "-expected.png");
+            saveImage(differenceImage(yours, golden, 8), base + "-difference.png");
+        }
+        std::string& out = r.output;
+        out = "scene " + s.name + " (step " + std::to_string(step) + "): ";
+        if (c.sizeMismatch) return out += "image size differs from the golden image", r;
+        out += fmt("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail, s.failPercent);
+        out += fmt("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
+        if (c.nonFinite) out += fmt("; %.0f pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", double(c.nonFinite));
+        if (ok) return r;
+        float mine[4], want[4];
+        yours.getpixel(c.worstX, c.worstY, mine);
+        golden.getpixel(c.worstX, c.worstY, want);
+        out += "\n  worst pixel " + fmt("(%.0f, %.0f)", c.worstX, c.worstY) + " (from the top left): yours " +
+               fmt("(%.3f, %.3f, %.3f)", mine[0], mine[1], mine[2]) + ", expected " + fmt("(%.3f, %.3f, %.3f)", want[0], want[1], want[2]);
+        if (placeholderShare(yours) > 0.2) {
+            out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
+        } else if (!s.hint.empty()) {
+            out += "\n  hint: " + s.hint;
+        }
+        if (const Mistake* m = matchImageMistake(scene, step, yours, c, s)) {
+            out += "\n  this looks like a known mistake (" + m->name + "): " + m->hint;
+            r.metrics["mistake"] = m->name;
+        }
+        return r;
+    }
+
+    const Mistake* matchImageMistake(const Scene& scene, int step, const OIIO::ImageBuf& yours,
+                                     const ImageComparison& againstGolden, const TestSpec& s) {
+        const Mistake* best = nullptr;
+        double bestMean = againstGolden.meanError;
+        for (const Mistake& m : mistakes_) {
+            Program* p = mistakeProgram(m);
+            if (!p || !*p) continue;
+            ImageComparison c = compareImages(yours, render(*p, scene, step), s.fail);
+            if (passes(c, s.failPercent, s.hardFail) && c.meanError < bestMean) best = &m, bestMean = c.meanError;
+        }
+        return best;
+    }
+
+    TestResult functionTest(const TestSpec& s) {
+        const FunctionSuite* suite = findFunctionSuite(lab_.id, s.name);
+        if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
+        std::vector<FunctionCase> cases = suite->cases();
+        Program probe = compileProbe(lab_, *suite, shaderDir_);
+        std::vector<glm::vec4> outputs = runProbe(*suite, probe, cases);
+        FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
+        TestResult r = result(s, check.wrong ? Verdict::Fail : Verdict::Pass, "");
+        // Partial credit by the share of cases right, to the hundredth of a point.
+        r.score = std::floor(s.points * double(check.total - check.wrong) / double(check.total) * 100) / 100;
+        r.metrics = {{"cases", check.total}, {"wrong", check.wrong}, {"non_finite", check.nonFinite},
+                     {"max_error", std::isfinite(check.maxError) ? check.maxError : -1.0}};
+        r.output = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
+                   " cases right";
+        if (!check.wrong) return r;
+        int shown = 0;
+        for (size_t i = size_t(check.firstWrong); i < cases.size() && shown < 3; ++i) {
+            double worst = 0;
+            for (int k = 0; k < suite->components; ++k)
+                worst = std::max(worst, double(std::fabs(outputs[i][k] - cases[i].expected[k])));
+            if (worst <= s.tolerance + cases[i].tolerance) continue;
+            r.output += "\n  " + cases[i].call + " returned " + suite->show(glm::dvec4(outputs[i])) + ", expected " +
+                        suite->show(cases[i].expected);
+            shown++;
+        }
+        if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
+        if (!s.hint.empty()) r.output += "\n  hint: " + s.hint;
+        for (const Mistake& m : mistakes_) {
+            try {
+                Program p = compileProbe(lab_, *suite, m.dir);
+                std::vector<glm::vec4> theirs = runProbe(*suite, p, cases);
+                std::vector<FunctionCase> asMistake = cases;
+                for (size_t i = 0; i < cases.size(); ++i) asMistake[i].expected = glm::dvec4(theirs[i]);
+                FunctionCheck same = checkOutputs(*suite, asMistake, outputs, s.tolerance);
+                if (same.wrong == 0 && checkOutputs(*suite, cases, theirs, s.tolerance).wrong > 0) {
+                    r.output += "\n  this looks like a known mistake (" + m.name + "): " + m.hint;
+                    r.metrics["mistake"] = m.name;
+                    break;
+                }
+            } catch (const Error&) {
+            }
+        }
+        return r;
+    }
+};
+
+}  // namespace
+
+void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, int fd,
+               const GradeOptions& options) {
+#if !defined(__SANITIZE_ADDRESS__)
+    // ASan reserves terabytes of address space, so only plain builds get a cap.
+    rlimit limit{rlim_t(options.memoryLimitMiB * 1024 * 1024), rlim_t(options.memoryLimitMiB * 1024 * 1024)};
+    setrlimit(RLIMIT_AS, &limit);
+#endif
+    Program::setWarnings(false);  // a stub leaves uniforms unused; that is no news to a student
+    Worker(lab, plan, shaderDir, fd, options).run(from);
+}
+
+}  // namespace texmap
