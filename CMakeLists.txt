@@ -49,6 +49,10 @@ add_executable(texmap framework/cli/main.cpp framework/cli/verbs_framework.cpp $
 target_compile_options(texmap PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(texmap PRIVATE texmap_autograder texmap_references texmap_labs texmap_framework CLI11::CLI11)
 
-# The runner test drives the real program in a window.
-target_compile_definitions(runner_test PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
-add_dependencies(runner_test texmap)
+# Tests that drive the real program: the runner window, Gradescope, mutants.
+foreach(test runner_test delivery_test)
+  if(TARGET ${test})
+    target_compile_definitions(${test} PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
+    add_dependencies(${test} texmap)
+  endif()
+endforeach()

@@ -58,7 +58,8 @@ ExportSummary exportStudent(const std::string& outDir) {
     std::map<std::string, std::string> plans;
     for (const auto& e : fs::directory_iterator(root / "autograder/plans"))
         plans[e.path().filename().string()] = publicPlan(e.path().string(), summary.hiddenTests, hiddenGoldens);
-    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "out"};
+    // The grader's own tests need solutions/ and would only fail there.
+    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/tests", "out"};
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
         fs::path rel = fs::relative(it->path(), root);
         if (leaveOut.count(rel.string()) || it->is_symlink()) {
@@ -68,6 +69,10 @@ ExportSummary exportStudent(const std::string& outDir) {
         if (it->is_directory()) continue;
         std::string relative = rel.string();
         if (relative.rfind("autograder/golden/", 0) == 0 && hiddenGoldens.count(rel.filename().string())) continue;
+        // Known mistakes and their signatures stay with the instructor.
+        if (relative.rfind("autograder/golden/", 0) == 0 &&
+            (relative.find("/mistakes/") != std::string::npos || rel.filename() == "mistakes.json"))
+            continue;
         fs::path target = out / rel;
         fs::create_directories(target.parent_path());
         if (relative.rfind("autograder/plans/", 0) == 0 && plans.count(rel.filename().string())) {

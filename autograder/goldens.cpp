@@ -2,12 +2,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "context.h"
 #include "error.h"
+#include "compare.h"
 #include "formats.h"
+#include "functions.h"
+#include "mistakes.h"
 #include "renderer.h"
 #include "submission.h"
 
@@ -38,6 +42,49 @@ static std::string manifestPath(const std::string& lab) {
     return projectRoot() + "/autograder/golden/" + lab + "/manifest.json";
 }
 
+// Each known mistake's signature (mistakes.h): its images where it fails an
+// image test, and its first wrong cases of each function test.
+static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& count) {
+    fs::remove_all(projectRoot() + "/autograder/golden/" + lab.id + "/mistakes");
+    nlohmann::json all = nlohmann::json::object();
+    for (const Mistake& m : loadMistakes(lab)) {
+        nlohmann::json sig = {{"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
+        Program program = loadProgram(lab.programFiles(m.dir));  // a mistake that does not compile is a bug here
+        for (const TestSpec& t : plan.tests) {
+            if (t.kind == "image") {
+                std::string scenePath = lab.folder() + "/scenes/" + t.name + ".toml";
+                Scene scene = loadScene(scenePath);
+                int step = t.step ? t.step : (scene.step ? scene.step : lab.lastStep());
+                scene.format = ColorFormat::RGBA32F;
+                OIIO::ImageBuf image = renderScene(scene, lab, program, step);
+                if (passes(compareImages(image, loadImage(goldenPath(lab.id, t)), t.fail), t.failPercent, t.hardFail))
+                    continue;
+                saveImage(image, mistakeImagePath(lab.id, m.name, t));
+                sig["fails"].push_back(t.id());
+                count++;
+                continue;
+            }
+            const FunctionSuite* suite = findFunctionSuite(lab.id, t.name);
+            if (!suite) throw Error(where(plan.path, t.line) + "no function suite '" + t.name + "'");
+            std::vector<FunctionCase> cases = suite->cases();
+            Program probe = compileProbe(lab, *suite, m.dir);
+            std::vector<glm::vec4> out = runProbe(*suite, probe, cases);
+            nlohmann::json wrong = nlohmann::json::array();
+            for (size_t i = 0; i < cases.size() && wrong.size() < 32; ++i) {
+                bool bad = false;
+                for (int k = 0; k < suite->components; ++k)
+                    bad |= !(std::fabs(out[i][k] - cases[i].expected[k]) <= t.tolerance + cases[i].tolerance);
+                if (bad) wrong.push_back({i, {out[i].x, out[i].y, out[i].z, out[i].w}});
+            }
+            if (wrong.empty()) continue;
+            sig["functions"][t.name] = wrong;
+            sig["fails"].push_back(t.id());
+        }
+        all[m.name] = sig;
+    }
+    writeFileAtomic(signaturesPath(lab.id), nlohmann::json{{"lab", lab.id}, {"mistakes", all}}.dump(1) + "\n");
+}
+
 int makeGoldens(const std::string& backend, const std::vector<std::string>& labs) {
     auto context = createHeadless(parseBackend(backend));
     int count = 0;
@@ -64,6 +111,8 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
             std::printf("%s\n", fs::relative(out, projectRoot()).c_str());
             count++;
         }
+        manifest["mistakes_hash"] = mistakesHash(lab);
+        writeMistakeSignatures(lab, plan, count);
         writeFileAtomic(manifestPath(lab.id), manifest.dump(2) + "\n");
     }
     return count;
@@ -83,6 +132,9 @@ std::vector<std::string> staleGoldens() {
         std::string solution = shaderDir(lab, true, "");
         if (fs::is_directory(solution) && manifest.value("shader_hash", "") != shaderHash(lab, solution))
             stale.push_back(lab.id + ": shaders changed since the goldens were made");
+        if (fs::is_directory(projectRoot() + "/autograder/mistakes/" + lab.id) &&
+            manifest.value("mistakes_hash", "") != mistakesHash(lab))
+            stale.push_back(lab.id + ": known mistakes changed since their signatures were made");
         for (const TestSpec& t : plan.tests) {
             if (t.kind != "image") continue;
             std::string file = fs::path(goldenPath(lab.id, t)).filename().string();

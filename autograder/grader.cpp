@@ -75,6 +75,12 @@ private:
     std::string buffer_;
 };
 
+std::string seconds(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g s", s);
+    return buf;
+}
+
 TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string& output) {
     TestResult r;
     r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
@@ -105,7 +111,7 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
             return;
         }
         if (!e.is_object() || !e.contains("ready")) {
-            std::string why = timedOut ? "compiling and setting up took longer than " + std::to_string(int(options.setupSeconds)) + " s"
+            std::string why = timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds)
                                        : worker.stop();
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
             for (; next < plan.tests.size(); ++next)
@@ -126,8 +132,8 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
             // Timed out or died: this test gets the verdict, a new worker takes the rest.
             std::string why = worker.stop();
             out.tests.push_back(blank(lab, spec, timedOut ? Verdict::Timeout : Verdict::Crash,
-                                      timedOut ? "took longer than " + std::to_string(spec.timeLimit).substr(0, 4) +
-                                                     " s (an endless loop in a shader?)"
+                                      timedOut ? "took longer than " + seconds(spec.timeLimit) +
+                                                     " (an endless loop in a shader?)"
                                                : (why.empty() ? "the renderer died during this test" : why)));
             next++;
             break;
@@ -217,7 +223,12 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
                                                      labs[i]->id + "/, labs/" + labs[i]->id + "/ and the top folder)"));
                 continue;
             }
+            size_t first = result.tests.size();
             gradeLab(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, result);
+            // Messages name the student's file as it is in the submission, not the private copy.
+            for (size_t t = first; t < result.tests.size(); ++t)
+                for (size_t at; (at = result.tests[t].output.find(sub.staging + "/")) != std::string::npos;)
+                    result.tests[t].output.erase(at, sub.staging.size() + 1);
         }
     } catch (...) {
         removeStaging(sub);

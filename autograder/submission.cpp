@@ -36,8 +36,16 @@ std::string hashFiles(const std::vector<std::string>& paths) {
 
 // Reads `path` if it is a regular file (not a link), small and text.
 // Returns false and sets `why` otherwise.
-static bool readStudentFile(const fs::path& path, std::string& bytes, std::string& why) {
+static bool readStudentFile(const fs::path& root, const fs::path& path, std::string& bytes, std::string& why) {
     struct stat st;
+    // No folder on the way may be a link either: lstat follows all but the last.
+    fs::path walk = root;
+    for (const auto& part : path.parent_path().lexically_relative(root)) {
+        if (part == ".") continue;
+        walk /= part;
+        if (lstat(walk.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+            return why = "is inside a symbolically linked folder; submit the files themselves", false;
+    }
     if (lstat(path.c_str(), &st) != 0) return false;  // simply absent
     if (S_ISLNK(st.st_mode)) return why = "is a symbolic link; submit the file itself", false;
     if (!S_ISREG(st.st_mode)) return why = "is not a regular file", false;
@@ -68,7 +76,7 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
             for (const fs::path& candidate : {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file,
                                              fs::path(dir) / file}) {
                 std::string bytes, why;
-                if (readStudentFile(candidate, bytes, why)) {
+                if (readStudentFile(dir, candidate, bytes, why)) {
                     std::ofstream(sub.staging + "/" + lab->id + "/" + file, std::ios::binary) << bytes;
                     used.insert(fs::relative(candidate, dir).string());
                     all += lab->id + "/" + file + '\0' + hashBytes(bytes) + '\0';

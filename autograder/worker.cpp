@@ -19,6 +19,7 @@
 #include "framebuffer.h"
 #include "functions.h"
 #include "grader.h"
+#include "mistakes.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -33,28 +34,6 @@ void send(int fd, const nlohmann::json& j) {
         if (n <= 0) _exit(3);  // the parent is gone
         done += size_t(n);
     }
-}
-
-struct Mistake {
-    std::string name, dir, hint;
-};
-
-std::vector<Mistake> loadMistakes(const Lab& lab) {
-    std::vector<Mistake> out;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/mistakes/" + lab.id, ec)) {
-        if (!e.is_directory()) continue;
-        Mistake m{e.path().filename().string(), e.path().string(), ""};
-        try {
-            m.hint = readTextFile(m.dir + "/hint.txt");
-            while (!m.hint.empty() && (m.hint.back() == '\n' || m.hint.back() == ' ')) m.hint.pop_back();
-        } catch (const Error&) {
-            continue;  // a mistake without a hint helps nobody
-        }
-        out.push_back(m);
-    }
-    std::sort(out.begin(), out.end(), [](const Mistake& a, const Mistake& b) { return a.name < b.name; });
-    return out;
 }
 
 std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
@@ -89,7 +68,7 @@ public:
             send(fd_, {{"compile_error", e.what()}});
             _exit(0);
         }
-        if (options_.matchMistakes) mistakes_ = loadMistakes(lab_);
+        if (options_.matchMistakes) loadSignatures();
         send(fd_, {{"ready", context_->info().renderer}});
         for (size_t i = from; i < plan_.tests.size(); ++i) {
             send(fd_, {{"start", i}});
@@ -116,8 +95,15 @@ private:
     GradeOptions options_;
     std::unique_ptr<HeadlessContext> context_;
     Program program_;
-    std::vector<Mistake> mistakes_;
-    std::map<std::string, Program> mistakePrograms_;
+    nlohmann::json signatures_ = nlohmann::json::object();  // golden/<lab>/mistakes.json's "mistakes"
+
+    void loadSignatures() {
+        try {
+            signatures_ = nlohmann::json::parse(readTextFile(signaturesPath(lab_.id), 16 << 20)).at("mistakes");
+        } catch (const std::exception&) {
+            signatures_ = nlohmann::json::object();  // no signatures: failures just get no mistake named
+        }
+    }
 
     TestResult result(const TestSpec& s, Verdict v, const std::string& output) const {
         TestResult r;
@@ -130,17 +116,6 @@ private:
     OIIO::ImageBuf render(Program& program, Scene scene, int step) {
         scene.format = ColorFormat::RGBA32F;  // so NaN and Inf survive to be counted
         return renderScene(scene, lab_, program, step);
-    }
-
-    Program* mistakeProgram(const Mistake& m) {
-        auto it = mistakePrograms_.find(m.name);
-        if (it != mistakePrograms_.end()) return it->second ? &it->second : nullptr;
-        Program p;
-        try {
-            p = loadProgram(lab_.programFiles(m.dir));
-        } catch (const Error&) {
-        }
-        return &(mistakePrograms_[m.name] = std::move(p));
     }
 
     TestResult imageTest(const TestSpec& s) {
@@ -182,22 +157,24 @@ private:
         } else if (!s.hint.empty()) {
             out += "\n  hint: " + s.hint;
         }
-        if (const Mistake* m = matchImageMistake(scene, step, yours, c, s)) {
-            out += "\n  this looks like a known mistake (" + m->name + "): " + m->hint;
-            r.metrics["mistake"] = m->name;
+        std::string mistake = matchImageMistake(yours, c, s);
+        if (!mistake.empty()) {
+            out += "\n  this looks like a known mistake (" + mistake + "): " + signatures_[mistake].value("hint", "");
+            r.metrics["mistake"] = mistake;
         }
         return r;
     }
 
-    const Mistake* matchImageMistake(const Scene& scene, int step, const OIIO::ImageBuf& yours,
-                                     const ImageComparison& againstGolden, const TestSpec& s) {
-        const Mistake* best = nullptr;
+    // The mistake whose recorded image yours matches, and matches better
+    // than the golden; empty if none.
+    std::string matchImageMistake(const OIIO::ImageBuf& yours, const ImageComparison& againstGolden, const TestSpec& s) {
+        std::string best;
         double bestMean = againstGolden.meanError;
-        for (const Mistake& m : mistakes_) {
-            Program* p = mistakeProgram(m);
-            if (!p || !*p) continue;
-            ImageComparison c = compareImages(yours, render(*p, scene, step), s.fail);
-            if (passes(c, s.failPercent, s.hardFail) && c.meanError < bestMean) best = &m, bestMean = c.meanError;
+        for (auto& [name, sig] : signatures_.items()) {
+            std::string path = mistakeImagePath(lab_.id, name, s);
+            if (!fs::is_regular_file(path)) continue;
+            ImageComparison c = compareImages(yours, loadImage(path), s.fail);
+            if (passes(c, s.failPercent, s.hardFail) && c.meanError < bestMean) best = name, bestMean = c.meanError;
         }
         return best;
     }
@@ -229,19 +206,28 @@ private:
         }
         if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
         if (!s.hint.empty()) r.output += "\n  hint: " + s.hint;
-        for (const Mistake& m : mistakes_) {
-            try {
-                Program p = compileProbe(lab_, *suite, m.dir);
-                std::vector<glm::vec4> theirs = runProbe(*suite, p, cases);
-                std::vector<FunctionCase> asMistake = cases;
-                for (size_t i = 0; i < cases.size(); ++i) asMistake[i].expected = glm::dvec4(theirs[i]);
-                FunctionCheck same = checkOutputs(*suite, asMistake, outputs, s.tolerance);
-                if (same.wrong == 0 && checkOutputs(*suite, cases, theirs, s.tolerance).wrong > 0) {
-                    r.output += "\n  this looks like a known mistake (" + m.name + "): " + m.hint;
-                    r.metrics["mistake"] = m.name;
-                    break;
+        // A known mistake's signature: the cases it gets wrong and what it returns there.
+        for (auto& [name, sig] : signatures_.items()) {
+            const nlohmann::json* cases_ = sig.contains("functions") && sig["functions"].contains(s.name)
+                                               ? &sig["functions"][s.name] : nullptr;
+            if (!cases_ || cases_->empty()) continue;
+            bool same = true;
+            for (const auto& entry : *cases_) {
+                size_t i = entry[0].get<size_t>();
+                if (i >= outputs.size()) { same = false; break; }
+                for (int k = 0; k < suite->components && same; ++k) {
+                    // JSON has no infinity or NaN: nlohmann writes them as null.
+                    double want = entry[1][size_t(k)].is_number() ? entry[1][size_t(k)].get<double>() : NAN;
+                    double got = outputs[i][k];
+                    same = std::isfinite(want) ? std::fabs(got - want) <= s.tolerance + cases[i].tolerance + 1e-6
+                                               : !std::isfinite(got);
                 }
-            } catch (const Error&) {
+                if (!same) break;
+            }
+            if (same) {
+                r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
+                r.metrics["mistake"] = name;
+                break;
             }
         }
         return r;

@@ -1,1 +1,16 @@
+function(grader_test name)
+  add_executable(${name} ${name}.cpp grader_test_util.cpp)
+  target_compile_options(${name} PRIVATE ${TEXMAP_WARNINGS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests)
+  target_link_libraries(${name} PRIVATE texmap_autograder texmap_references texmap_labs GTest::gtest GTest::gtest_main)
+  target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests/test_util.cpp)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 ${ARGN})
+endfunction()
 
+grader_test(plan_test)
+grader_test(compare_test)
+grader_test(functions_test)
+grader_test(grade_test)
+grader_test(robustness_test)
+grader_test(batch_test)
+grader_test(delivery_test)  # export, Gradescope, HTML report, goldens, mutants

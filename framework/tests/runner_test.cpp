@@ -41,15 +41,20 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
     const Lab& lab = findLab("01-filters");
     pid_t pid = fork();
     if (pid == 0) {
-        execl(TEXMAP_BINARY, TEXMAP_BINARY, "run", "01-filters", "--solution", "--scene", "plane", "--step", "1",
-              "--screenshot-dir", dir.path.c_str(), static_cast<char*>(nullptr));
+        std::vector<const char*> args = {TEXMAP_BINARY, "run", "01-filters", "--scene", "plane", "--step", "1",
+                                         "--screenshot-dir", dir.path.c_str()};
+        if (test::haveSolutions()) args.push_back("--solution");
+        args.push_back(nullptr);
+        execv(TEXMAP_BINARY, const_cast<char* const*>(args.data()));
         _exit(127);
     }
-    // --sync waits until the window exists; focus it so XTEST keys reach it.
-    ASSERT_EQ(sh("timeout 20 xdotool search --sync --name 'Texmap Labs: 01-filters' windowfocus --sync"), 0);
+    // Wait until the window is mapped (focusing it earlier is an X error),
+    // then focus it so XTEST key presses reach it.
+    ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: 01-filters' "
+                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"), 0);
     Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
     auto context = createHeadless(Backend::OSMesa);
-    Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+    Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
     for (int step = 1; step <= lab.lastStep(); ++step) {
         // Step 1 is where the runner starts; Right moves on, as a lecturer would.
         ASSERT_EQ(sh(step == 1 ? "xdotool key s" : "xdotool key Right s"), 0);

@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"[image]\nwidth = \"big\"\n", "2:9", "must be an integer"},
         BadScene{"[image]\nwidth = 100000\n", "2:9", "out of range"},
         BadScene{"[[object]]\nmesh = \"teapot\"\n", "2:8", "unknown mesh 'teapot'"},
-        BadScene{"[[object]]\nscale = [1, 1, 1]\n", "1:1", "missing required key 'mesh'"},
+        BadScene{"[[object]]\nscale = [1, 1, 1]\n", "1:1", "missing required key 'object.mesh'"},
         BadScene{"[[object]]\nmesh = \"square\"\ntextures = [\"nope\"]\n", "3:13", "no [[texture]] named 'nope'"},
         BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nmin_filter = \"bilinear\"\n", "4:14",
                  "unknown min filter 'bilinear'"},

@@ -37,6 +37,10 @@ void drawFullScreenSquare() {
     square->draw();
 }
 
+bool haveSolutions() { return std::filesystem::is_directory(projectRoot() + "/solutions"); }
+
+std::string referenceShaders(const Lab& lab) { return shaderDir(lab, haveSolutions(), ""); }
+
 std::string backendParamName(const ::testing::TestParamInfo<Backend>& info) {
     return backendName(info.param);
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "context.h"
+#include "lab.h"
 #include "program.h"
 
 namespace texmap::test {
@@ -32,6 +33,11 @@ struct TempDir {
 // Makes DISPLAY point at an X server: the existing one, or a private Xvfb
 // started for this process (stopped at exit). False if neither is possible.
 bool ensureDisplay();
+
+// The lab's solution shaders, or its student files where solutions/ is
+// absent (the student export): the window tests need some real program.
+std::string referenceShaders(const Lab& lab);
+bool haveSolutions();
 
 std::string backendParamName(const ::testing::TestParamInfo<Backend>& info);
 

@@ -21,7 +21,7 @@ OIIO::ImageBuf renderInWindow(const Scene& scene, const Lab& lab, int step) {
     window.framebufferSize(w, h);
     EXPECT_EQ(w, scene.width);
     EXPECT_EQ(h, scene.height);
-    Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+    Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
     SceneRenderer renderer(scene, lab);
     // The runner's path: draw off-screen, then copy to the window.
     Framebuffer target(w, h, ColorFormat::RGBA8, scene.depth);
@@ -42,7 +42,7 @@ TEST(Window, ShowsTheSamePixelsAsTheHeadlessRender) {
     OIIO::ImageBuf headless;
     {
         auto context = createHeadless(Backend::OSMesa);
-        Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+        Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
         headless = renderScene(scene, lab, program, 5);
     }
     // Alpha is left out: a window's default framebuffer may have none.

@@ -35,10 +35,11 @@ vec4 yourSampler(vec2 uv) {
     if (minFilter == LINEAR_MIPMAP_LINEAR)
         return sampleTrilinear(tex1, uv, lambda, last, tex1Wrap, tex1Border);
     if (minFilter == NEAREST_MIPMAP_LINEAR) {
-        float d = clamp(lambda, 0.0, float(last));
-        int lower = int(floor(d));
-        return mix(sampleNearest(tex1, uv, lower, tex1Wrap, tex1Border),
-                   sampleNearest(tex1, uv, min(lower + 1, last), tex1Wrap, tex1Border), d - float(lower));
+        // GL_NEAREST_MIPMAP_LINEAR: nearest on the two levels around lambda, blended.
+        float level = clamp(lambda, 0.0, float(last));
+        int below = int(floor(level));
+        return mix(sampleNearest(tex1, uv, below, tex1Wrap, tex1Border),
+                   sampleNearest(tex1, uv, min(below + 1, last), tex1Wrap, tex1Border), fract(level));
     }
     // *_MIPMAP_NEAREST: the level nearest to lambda.
     int level = lambda <= 0.5 ? 0 : min(int(ceil(lambda + 0.5)) - 1, last);

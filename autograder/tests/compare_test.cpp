@@ -1,0 +1,61 @@
+#include "compare.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace texmap {
+namespace {
+
+// A white triangle on black, with its edge at column `edge` in row y.
+OIIO::ImageBuf triangle(int shift) {
+    OIIO::ImageBuf image(OIIO::ImageSpec(32, 32, 4, OIIO::TypeDesc::FLOAT));
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float v = x < y + shift ? 1.0f : 0.0f, p[4] = {v, v, v, 1};
+            image.setpixel(x, y, p);
+        }
+    return image;
+}
+
+TEST(Compare, IdenticalImagesPass) {
+    ImageComparison c = compareImages(triangle(0), triangle(0), 0.02);
+    EXPECT_EQ(c.failed, 0);
+    EXPECT_TRUE(passes(c, 0, 0.1));
+}
+
+TEST(Compare, AOnePixelEdgeShiftIsNotAnError) {
+    ImageComparison c = compareImages(triangle(1), triangle(0), 0.02);
+    EXPECT_GT(c.maxError, 0.9) << "the plain difference sees the shift";
+    EXPECT_EQ(c.failed, 0) << "the neighbourhood forgives it";
+    EXPECT_TRUE(passes(c, 0, 0.1));
+}
+
+TEST(Compare, ATwoPixelShiftAndAWrongColourFail) {
+    EXPECT_FALSE(passes(compareImages(triangle(3), triangle(0), 0.02), 0.5, 1.01));
+    OIIO::ImageBuf tinted = triangle(0);
+    OIIO::ImageBufAlgo::mul(tinted, tinted, {1.0f, 0.9f, 1.0f, 1.0f});
+    ImageComparison c = compareImages(tinted, triangle(0), 0.02);
+    EXPECT_NEAR(c.maxNeighbourhoodError, 0.1, 1e-6);
+    EXPECT_FALSE(passes(c, 0.5, 1.01));
+}
+
+TEST(Compare, NaNPixelsAlwaysFail) {
+    OIIO::ImageBuf bad = triangle(0);
+    float nan[4] = {NAN, 0, 0, 1};
+    bad.setpixel(30, 2, nan);
+    ImageComparison c = compareImages(bad, triangle(0), 0.02);
+    EXPECT_EQ(c.nonFinite, 1);
+    EXPECT_FALSE(passes(c, 100, 1e9));
+}
+
+TEST(Compare, SizeMismatchFails) {
+    OIIO::ImageBuf small(OIIO::ImageSpec(16, 32, 4, OIIO::TypeDesc::FLOAT));
+    ImageComparison c = compareImages(small, triangle(0), 0.02);
+    EXPECT_TRUE(c.sizeMismatch);
+    EXPECT_FALSE(passes(c, 100, 1e9));
+}
+
+}  // namespace
+}  // namespace texmap

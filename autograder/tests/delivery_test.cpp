@@ -1,0 +1,169 @@
+// What leaves the repository: the student export, a Gradescope run, the HTML
+// report in a real browser, fresh goldens, and the grader's mutation score.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "export.h"
+#include "goldens.h"
+#include "grader.h"
+#include "grader_test_util.h"
+#include "report_html.h"
+
+namespace texmap {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRoot = TEXMAP_SOURCE_DIR;
+
+TEST(Goldens, AreFreshForTheCurrentScenesAndSolutions) {
+    std::vector<std::string> stale = staleGoldens();
+    std::string all;
+    for (const auto& s : stale) all += s + "\n";
+    EXPECT_TRUE(stale.empty()) << all << "run ./texmap goldens";
+}
+
+TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {
+    test::TempDir dir;
+    std::string out = dir.path + "/class";
+    ExportSummary s = exportStudent(out);
+    EXPECT_GT(s.files, 20);
+    EXPECT_GT(s.hiddenTests, 0);
+    EXPECT_FALSE(fs::exists(out + "/solutions"));
+    EXPECT_FALSE(fs::exists(out + "/autograder/mistakes"));
+    EXPECT_FALSE(fs::exists(out + "/.git"));
+    EXPECT_FALSE(fs::exists(out + "/autograder/golden/01-filters/mistakes.json"));
+    EXPECT_FALSE(fs::exists(out + "/autograder/tests"));
+    EXPECT_TRUE(fs::is_regular_file(out + "/texmap"));
+    for (const auto& plan : loadPlans(out))
+        for (const auto& t : plan.tests) EXPECT_TRUE(t.isPublic()) << plan.lab << " " << t.id();
+    EXPECT_FALSE(fs::exists(out + "/autograder/golden/02-faces/seam-closeup@5.png")) << "a hidden test's golden";
+    // No line that only the solutions have may appear anywhere in the export.
+    std::set<std::string> secret;
+    for (const auto& lab : fs::directory_iterator(kRoot + "/solutions"))
+        for (const auto& f : fs::directory_iterator(lab.path())) {
+            std::string stub = test::readFile(kRoot + "/labs/" + lab.path().filename().string() + "/" + f.path().filename().string());
+            std::istringstream in(test::readFile(f.path().string()));
+            for (std::string line; std::getline(in, line);) {
+                line = std::regex_replace(line, std::regex("^\\s+|\\s+$"), "");
+                if (line.size() > 24 && line.rfind("//", 0) != 0 && stub.find(line) == std::string::npos) secret.insert(line);
+            }
+        }
+    ASSERT_GT(secret.size(), 10u);
+    for (const auto& e : fs::recursive_directory_iterator(out)) {
+        if (!e.is_regular_file() || e.path().extension() == ".png") continue;
+        // The function tests' references are GL's published sampling rules in
+        // C++; the export needs them to grade, so they are shipped knowingly.
+        if (e.path().string().find("/autograder/reference/") != std::string::npos) continue;
+        std::string text = test::readFile(e.path().string());
+        for (const auto& line : secret) EXPECT_EQ(text.find(line), std::string::npos) << e.path() << " holds: " << line;
+    }
+    // The export grades its own stubs: every test runs, nothing crashes.
+    setenv("TEXMAP_ROOT", out.c_str(), 1);
+    GradeResult r = gradeSubmission(out + "/labs", GradeOptions{});
+    unsetenv("TEXMAP_ROOT");
+    for (const auto& t : r.tests) EXPECT_TRUE(t.verdict == Verdict::Pass || t.verdict == Verdict::Fail) << t.id << t.output;
+    EXPECT_LT(r.score(), 0.2 * r.maxScore());
+}
+
+// Gradescope's results.json, as its documentation describes it.
+void expectGradescopeSchema(const nlohmann::json& j) {
+    ASSERT_TRUE(j.is_object());
+    ASSERT_TRUE(j.contains("score") && j["score"].is_number());
+    EXPECT_TRUE(j["execution_time"].is_number());
+    EXPECT_TRUE(j["output"].is_string());
+    const std::set<std::string> visibilities = {"hidden", "after_due_date", "after_published", "visible"};
+    const std::set<std::string> topKeys = {"score", "execution_time", "output", "output_format", "visibility",
+                                           "stdout_visibility", "extra_data", "leaderboard", "tests"};
+    for (auto& [key, value] : j.items()) EXPECT_TRUE(topKeys.count(key)) << "unknown key " << key;
+    EXPECT_TRUE(visibilities.count(j.value("visibility", "visible")));
+    ASSERT_TRUE(j["tests"].is_array());
+    double sum = 0;
+    std::set<std::string> numbers;
+    for (const auto& t : j["tests"]) {
+        EXPECT_TRUE(t["name"].is_string() && !t["name"].get<std::string>().empty());
+        EXPECT_TRUE(t["score"].is_number());
+        EXPECT_TRUE(t["max_score"].is_number());
+        EXPECT_LE(t["score"].get<double>(), t["max_score"].get<double>() + 1e-9);
+        EXPECT_TRUE(t["status"] == "passed" || t["status"] == "failed");
+        EXPECT_TRUE(t["output"].is_string());
+        EXPECT_TRUE(visibilities.count(t["visibility"].get<std::string>()));
+        EXPECT_TRUE(numbers.insert(t["number"].get<std::string>()).second) << "duplicate number";
+        sum += t["score"].get<double>();
+    }
+    EXPECT_NEAR(sum, j["score"].get<double>(), 1e-6);
+}
+
+TEST(Gradescope, ASimulatedRunWritesResultsThatFollowTheSchema) {
+    for (bool solution : {true, false}) {
+        test::TempDir ag;
+        fs::create_directory_symlink(kRoot, ag.path + "/source");
+        test::plantLab(ag.path + "/submission", "01-filters", solution);
+        test::plantLab(ag.path + "/submission", "02-faces", solution);
+        std::string command = "AUTOGRADER_ROOT=" + ag.path + " TEXMAP_BIN=" + TEXMAP_BINARY + " bash " + kRoot +
+                              "/autograder/gradescope/run_autograder > " + ag.path + "/stdout 2>&1";
+        ASSERT_EQ(test::run(command), 0) << test::readFile(ag.path + "/stdout");
+        std::string text = test::readFile(ag.path + "/results/results.json");
+        nlohmann::json j = nlohmann::json::parse(text);  // must be pure JSON, no prints mixed in
+        expectGradescopeSchema(j);
+        double max = 0;
+        for (const auto& t : j["tests"]) max += t["max_score"].get<double>();
+        if (solution) EXPECT_EQ(j["score"].get<double>(), max);
+        else EXPECT_LT(j["score"].get<double>(), 0.2 * max);
+        // Hidden tests carry their visibility through.
+        EXPECT_NE(text.find("\"hidden\""), std::string::npos);
+    }
+}
+
+TEST(Gradescope, AGraderFailureStillLeavesValidResults) {
+    test::TempDir ag;
+    fs::create_directory_symlink(kRoot, ag.path + "/source");
+    std::string command = "AUTOGRADER_ROOT=" + ag.path + " TEXMAP_BIN=/bin/false bash " + kRoot +
+                          "/autograder/gradescope/run_autograder > /dev/null 2>&1";
+    ASSERT_EQ(test::run(command), 0);
+    nlohmann::json j = nlohmann::json::parse(test::readFile(ag.path + "/results/results.json"));
+    expectGradescopeSchema(j);
+    EXPECT_NE(j["output"].get<std::string>().find("could not finish"), std::string::npos);
+}
+
+TEST(Report, OpensInAHeadlessBrowserWithEveryImageLoaded) {
+    ASSERT_EQ(test::run("command -v chromium > /dev/null"), 0) << "chromium is missing (framework/debian-packages.txt)";
+    test::TempDir dir;
+    GradeOptions o;
+    o.reportDir = dir.path + "/report";
+    o.labs = {"01-filters"};
+    GradeResult r = gradeSubmission(kRoot + "/labs", o);
+    writeHtmlReport(r, o.reportDir);
+    std::string command = "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                          "--disable-background-networking --disable-component-update --disable-sync "
+                          "--user-data-dir=" + dir.path + "/profile --virtual-time-budget=5000 --dump-dom file://" +
+                          o.reportDir + "/index.html > " + dir.path + "/dom.html 2> " + dir.path + "/chromium.log";
+    ASSERT_EQ(test::run(command), 0) << test::readFile(dir.path + "/chromium.log");
+    std::string dom = test::readFile(dir.path + "/dom.html");
+    std::smatch loaded, total;
+    ASSERT_TRUE(std::regex_search(dom, loaded, std::regex("data-images-loaded=\"(\\d+)\""))) << dom.substr(0, 500);
+    ASSERT_TRUE(std::regex_search(dom, total, std::regex("data-images-total=\"(\\d+)\"")));
+    int images = 0;
+    for (const auto& t : r.tests) images += t.kind == "image" ? 3 : 0;
+    EXPECT_EQ(std::stoi(total[1]), images);
+    EXPECT_EQ(std::stoi(loaded[1]), images) << "some images did not load";
+}
+
+TEST(Mutants, EveryKnownMistakeFailsATestAndTheSolutionPassesAll) {
+    test::TempDir dir;
+    int status = test::run(std::string(TEXMAP_BINARY) + " mutants > " + dir.path + "/out.txt 2>&1");
+    std::string out = test::readFile(dir.path + "/out.txt");
+    std::printf("%s", out.c_str());
+    EXPECT_EQ(status, 0) << out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("mutation score: (\\d+)/(\\d+)")));
+    EXPECT_EQ(m[1], m[2]);
+    EXPECT_GE(std::stoi(m[2]), 10);
+}
+
+}  // namespace
+}  // namespace texmap

@@ -1,0 +1,159 @@
+// What a submission may do: not compile, loop forever, crash the driver,
+// leave files out, or hand in links, huge files and binary junk. Each costs
+// the affected tests only, with a message that says why.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "error.h"
+#include "grader.h"
+#include "grader_test_util.h"
+
+namespace texmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<const TestResult*> ofLab(const GradeResult& r, const std::string& lab) {
+    std::vector<const TestResult*> out;
+    for (const auto& t : r.tests)
+        if (t.lab == lab) out.push_back(&t);
+    return out;
+}
+
+TEST(Robustness, CompileErrorScoresThatLabZeroWithFileAndLineAndOthersStillGrade) {
+    test::TempDir sub;
+    test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
+        size_t at = text.find("return clamp(i, 0, size - 1);");
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, 29, "return clamp(i, 0, sizee - 1);");
+    });
+    test::plantLab(sub.path, "02-faces", true);
+    std::string text = test::readFile(sub.path + "/01-filters/filters.glsl");
+    size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(text.find("sizee")), '\n'));
+    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    for (const TestResult* t : ofLab(r, "01-filters")) {
+        EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
+        EXPECT_EQ(t->score, 0);
+        EXPECT_NE(t->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos) << t->output;
+        EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos) << "the private copy's path leaked: " << t->output;
+    }
+    for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << t->output;
+}
+
+const char* kThreeTests = R"(lab = "01-filters"
+[[function]]
+name = "wrapIndex"
+time_limit = 3
+[[image]]
+scene = "closeup"
+time_limit = 3
+[[function]]
+name = "levelOfDetail"
+time_limit = 3
+)";
+
+const TestResult& byId(const GradeResult& r, const std::string& id) {
+    for (const auto& t : r.tests)
+        if (t.id == id) return t;
+    throw Error("no test " + id);
+}
+
+TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
+    test::PrivateRoot root("01-filters", kThreeTests);
+    test::TempDir sub;
+    // llvmpipe ends any one loop after 65535 rounds, so a shader cannot hang
+    // it for ever; 64 such loops per pixel in bilinear, which only closeup
+    // uses, run for minutes, as an endless loop would on a GPU.
+    test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
+        size_t at = text.find("vec4 sampleBilinear(");
+        ASSERT_NE(at, std::string::npos);
+        text.insert(at, "float spin(float s) {\n    float a = 0.0;\n    for (int k = 0; k < 65535; ++k) a += sin(float(k) * s + a);\n"
+                        "    return a;\n}\n#define SPIN4 acc += spin(uv.y + acc); acc += spin(uv.x + acc); acc += spin(acc); "
+                        "acc += spin(acc + 1.0);\n#define SPIN16 SPIN4 SPIN4 SPIN4 SPIN4\n");
+        at = text.find("    ivec2 size = levelSize(t, level);\n    vec2 a = uv");
+        ASSERT_NE(at, std::string::npos);
+        text.insert(at, "    float acc = 0.0;\n    SPIN16 SPIN16 SPIN16 SPIN16\n    uv.x += acc * 1e-30;\n");
+    });
+    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    ASSERT_EQ(r.tests.size(), 3u);
+    EXPECT_EQ(byId(r, "function:wrapIndex").verdict, Verdict::Pass);
+    const TestResult& loop = byId(r, "image:closeup");
+    EXPECT_EQ(loop.verdict, Verdict::Timeout) << loop.output;
+    EXPECT_NE(loop.output.find("longer than"), std::string::npos);
+    EXPECT_EQ(byId(r, "function:levelOfDetail").verdict, Verdict::Pass);
+    EXPECT_LT(r.seconds, 30) << "the timeout must cut the loop short";
+}
+
+TEST(Robustness, ADriverCrashIsAVerdictNotACrashOfTheGrader) {
+    test::PrivateRoot root("01-filters", kThreeTests);
+    test::TempDir sub;
+    // A two-million-float local array: llvmpipe dies with SIGSEGV on it.
+    test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
+        size_t at = text.find("int wrapIndex(int i, int size, int mode) {\n");
+        ASSERT_NE(at, std::string::npos);
+        text.insert(at + 44, "    float big[2000000];\n    for (int k = 0; k < 2000000; ++k) big[k] = float(k * i);\n"
+                             "    if (big[i & 1023] > 5.0) return 0;\n");
+    });
+    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    ASSERT_EQ(r.tests.size(), 3u);
+    for (const auto& t : r.tests) {
+        EXPECT_TRUE(t.verdict == Verdict::Crash || t.verdict == Verdict::CompileError) << t.id << ": " << t.output;
+        EXPECT_EQ(t.score, 0);
+    }
+    EXPECT_EQ(byId(r, "function:wrapIndex").verdict, Verdict::Crash);
+}
+
+TEST(Robustness, MissingFilesCostOnlyTheirLab) {
+    test::TempDir sub;
+    test::plantLab(sub.path, "02-faces", true);
+    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    for (const TestResult* t : ofLab(r, "01-filters")) {
+        EXPECT_EQ(t->verdict, Verdict::Missing);
+        EXPECT_NE(t->output.find("filters.glsl"), std::string::npos);
+    }
+    for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass);
+}
+
+TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
+    std::string solutions = std::string(TEXMAP_SOURCE_DIR) + "/solutions";
+    auto refused = [&](const std::function<void(const std::string&)>& make, const std::string& says) {
+        test::TempDir sub;
+        fs::create_directories(sub.path + "/01-filters");
+        make(sub.path + "/01-filters/filters.glsl");
+        test::plantLab(sub.path, "02-faces", false);
+        sub.file("notes.txt", "extra");
+        sub.file("build/huge.bin", std::string(1 << 20, 'x'));
+        GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+        bool noted = false;
+        for (const auto& n : r.notes) noted |= n.find(says) != std::string::npos;
+        EXPECT_TRUE(noted) << says;
+        for (const TestResult* t : ofLab(r, "01-filters")) EXPECT_EQ(t->verdict, Verdict::Missing);
+        EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "notes.txt"), r.ignored.end());
+        EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "build/huge.bin"), r.ignored.end());
+    };
+    refused([&](const std::string& p) { fs::create_symlink(solutions + "/01-filters/filters.glsl", p); }, "symbolic link");
+    refused([](const std::string& p) { std::ofstream(p) << std::string(300 * 1024, ' '); }, "over the limit");
+    refused([](const std::string& p) { std::ofstream(p, std::ios::binary) << std::string("\x7f" "ELF\0\0\1", 7); }, "binary");
+    // A linked folder is not followed either.
+    test::TempDir sub;
+    fs::create_directory_symlink(solutions + "/01-filters", sub.path + "/01-filters");
+    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    for (const TestResult* t : ofLab(r, "01-filters")) EXPECT_EQ(t->verdict, Verdict::Missing) << t->output;
+}
+
+TEST(Robustness, FilesAtTheTopOrUnderLabsAreFound) {
+    test::TempDir flat;
+    fs::copy_file(std::string(TEXMAP_SOURCE_DIR) + "/solutions/01-filters/filters.glsl", flat.path + "/filters.glsl");
+    GradeOptions o;
+    o.labs = {"01-filters"};
+    GradeResult r = gradeSubmission(flat.path, o);
+    EXPECT_EQ(r.score(), r.maxScore());
+    test::TempDir nested;
+    test::plantLab(nested.path + "/labs", "01-filters", true);
+    EXPECT_EQ(gradeSubmission(nested.path, o).score(), r.maxScore());
+}
+
+}  // namespace
+}  // namespace texmap
