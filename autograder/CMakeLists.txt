@@ -7,7 +7,7 @@ target_link_libraries(texmap_references PUBLIC texmap_framework)
 
 add_library(texmap_autograder STATIC
   plan.cpp submission.cpp compare.cpp worker.cpp grader.cpp formats.cpp goldens.cpp
-  report_html.cpp batch.cpp export.cpp mistakes.cpp verbs.cpp)
+  report_html.cpp batch.cpp export.cpp mistakes.cpp bench.cpp verbs.cpp)
 target_compile_options(texmap_autograder PRIVATE ${TEXMAP_WARNINGS})
 target_include_directories(texmap_autograder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/framework/cli)
 target_link_libraries(texmap_autograder PUBLIC texmap_references texmap_framework CLI11::CLI11

@@ -106,7 +106,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
         pid_t pid = waitpid(-1, &status, block ? 0 : WNOHANG);
         if (pid <= 0) return;
         bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-        std::printf("%-24s %s\n", running[pid].c_str(), ok ? "graded" : "FAILED (see above)");
+        if (!o.quiet || !ok) std::printf("%-24s %s\n", running[pid].c_str(), ok ? "graded" : "FAILED (see above)");
         ok ? summary.graded++ : summary.failed++;
         running.erase(pid);
     };

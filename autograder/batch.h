@@ -15,6 +15,7 @@ struct BatchOptions {
     std::string submissions, out;
     int jobs = 1;
     bool report = false;  // an HTML report per student
+    bool quiet = false;   // no line per student
     GradeOptions grade;
 };
 

@@ -42,7 +42,8 @@ std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
     return buf;
 }
 
-// Share of pixels that are the TODO placeholder's magenta.
+// Share of pixels that are the TODO placeholder's magenta, in a float image
+// (the worker renders float; ConstIterator<float> reads the buffer as floats).
 double placeholderShare(const OIIO::ImageBuf& image) {
     long magenta = 0, all = 0;
     for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p, ++all)

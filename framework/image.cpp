@@ -45,6 +45,13 @@ void saveImage(const OIIO::ImageBuf& image, const std::string& path) {
 }
 
 long countNonFinite(const OIIO::ImageBuf& image) {
+    // Only half and float pixels can hold NaN or Inf; and ConstIterator<float>
+    // below reads the buffer as floats, so it must be one.
+    OIIO::TypeDesc type = image.spec().format;
+    if (type != OIIO::TypeDesc::FLOAT) {
+        if (type != OIIO::TypeDesc::HALF) return 0;
+        return countNonFinite(image.copy(OIIO::TypeDesc::FLOAT));
+    }
     long count = 0;
     const int channels = image.nchannels();
     for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p) {

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     texmap::Verbs verbs;
     texmap::addFrameworkVerbs(app, verbs);
     texmap::addGraderVerbs(app, verbs);
+    texmap::addBenchVerbs(app, verbs);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -16,6 +16,7 @@ struct Verbs {
 };
 
 void addFrameworkVerbs(CLI::App& app, Verbs& verbs);  // info, render, bench-context, demo, run
-void addGraderVerbs(CLI::App& app, Verbs& verbs);     // grade, grade-all, goldens, export-student, ...
+void addGraderVerbs(CLI::App& app, Verbs& verbs);     // grade, grade-all, goldens, export-student, mutants
+void addBenchVerbs(CLI::App& app, Verbs& verbs);      // bench-grade
 
 }  // namespace texmap
