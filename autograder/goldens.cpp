@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -47,9 +49,12 @@ static std::string manifestPath(const std::string& lab) {
 static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& count) {
     fs::remove_all(projectRoot() + "/autograder/golden/" + lab.id + "/mistakes");
     nlohmann::json all = nlohmann::json::object();
+    fs::path dir = fs::temp_directory_path() / ("texmap-mistake-" + std::to_string(getpid()));
     for (const Mistake& m : loadMistakes(lab)) {
         nlohmann::json sig = {{"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
-        Program program = loadProgram(lab.programFiles(m.dir));  // a mistake that does not compile is a bug here
+        fs::remove_all(dir);
+        writeMistake(lab, m, shaderDir(lab, true, ""), dir.string());
+        Program program = loadProgram(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
         for (const TestSpec& t : plan.tests) {
             if (t.kind == "image") {
                 std::string scenePath = lab.folder() + "/scenes/" + t.name + ".toml";
@@ -67,7 +72,7 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
             const FunctionSuite* suite = findFunctionSuite(lab.id, t.name);
             if (!suite) throw Error(where(plan.path, t.line) + "no function suite '" + t.name + "'");
             std::vector<FunctionCase> cases = suite->cases();
-            Program probe = compileProbe(lab, *suite, m.dir);
+            Program probe = compileProbe(lab, *suite, dir.string());
             std::vector<glm::vec4> out = runProbe(*suite, probe, cases);
             nlohmann::json wrong = nlohmann::json::array();
             for (size_t i = 0; i < cases.size() && wrong.size() < 32; ++i) {
@@ -82,6 +87,7 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
         }
         all[m.name] = sig;
     }
+    fs::remove_all(dir);
     writeFileAtomic(signaturesPath(lab.id), nlohmann::json{{"lab", lab.id}, {"mistakes", all}}.dump(1) + "\n");
 }
 

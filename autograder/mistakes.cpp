@@ -1,7 +1,10 @@
 #include "mistakes.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "error.h"
 #include "program.h"
@@ -11,32 +14,60 @@ namespace texmap {
 
 namespace fs = std::filesystem;
 
+static std::vector<std::string> mistakeFiles(const Lab& lab) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/mistakes/" + lab.id, ec))
+        if (e.path().extension() == ".toml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 std::vector<Mistake> loadMistakes(const Lab& lab) {
     std::vector<Mistake> out;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/mistakes/" + lab.id, ec)) {
-        if (!e.is_directory()) continue;
-        Mistake m{e.path().filename().string(), e.path().string(), ""};
+    for (const std::string& path : mistakeFiles(lab)) {
+        toml::table t;
         try {
-            m.hint = readTextFile(m.dir + "/hint.txt");
-        } catch (const Error&) {
-            continue;  // a mistake without a hint helps nobody
+            t = toml::parse(readTextFile(path), path);
+        } catch (const toml::parse_error& e) {
+            throw Error(where(path, int(e.source().begin.line), int(e.source().begin.column)) + std::string(e.description()));
         }
+        Mistake m{fs::path(path).stem().string(), path, t["hint"].value_or(std::string()), {}};
         while (!m.hint.empty() && std::isspace(static_cast<unsigned char>(m.hint.back()))) m.hint.pop_back();
+        if (m.hint.empty()) throw Error(where(path) + "a known mistake needs a hint");
+        const toml::array* changes = t["change"].as_array();
+        if (!changes || changes->empty()) throw Error(where(path) + "a known mistake needs at least one [[change]]");
+        for (const toml::node& n : *changes) {
+            const toml::table* c = n.as_table();
+            MistakeChange change{(*c)["file"].value_or(std::string()), (*c)["find"].value_or(std::string()),
+                                 (*c)["replace"].value_or(std::string()), int(n.source().begin.line)};
+            if (std::find(lab.studentFiles.begin(), lab.studentFiles.end(), change.file) == lab.studentFiles.end() ||
+                change.find.empty())
+                throw Error(where(path, change.line) + "each [[change]] needs a student file of " + lab.id + " and find text");
+            m.changes.push_back(change);
+        }
         out.push_back(m);
     }
-    std::sort(out.begin(), out.end(), [](const Mistake& a, const Mistake& b) { return a.name < b.name; });
     return out;
 }
 
-std::string mistakesHash(const Lab& lab) {
-    std::vector<std::string> files;
-    for (const Mistake& m : loadMistakes(lab)) {
-        files.push_back(m.dir + "/hint.txt");
-        for (const auto& f : lab.studentFiles) files.push_back(m.dir + "/" + f);
+void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionDir, const std::string& outDir) {
+    fs::create_directories(outDir);
+    for (const std::string& file : lab.studentFiles) {
+        std::string text = readTextFile(solutionDir + "/" + file);
+        for (const MistakeChange& c : m.changes) {
+            if (c.file != file) continue;
+            size_t at = text.find(c.find);
+            if (at == std::string::npos || text.find(c.find, at + 1) != std::string::npos)
+                throw Error(where(m.path, c.line) + "the find text must occur exactly once in " + solutionDir + "/" +
+                            file + " (did the solution change?)");
+            text.replace(at, c.find.size(), c.replace);
+        }
+        std::ofstream(outDir + "/" + file, std::ios::binary) << text;
     }
-    return hashFiles(files);
 }
+
+std::string mistakesHash(const Lab& lab) { return hashFiles(mistakeFiles(lab)); }
 
 std::string signaturesPath(const std::string& lab) { return projectRoot() + "/autograder/golden/" + lab + "/mistakes.json"; }
 

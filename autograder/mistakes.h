@@ -1,5 +1,12 @@
-// mistakes.h: known mistakes. autograder/mistakes/<lab>/<name>/ holds the
-// lab's student files with one mistake students really make, and hint.txt.
+// mistakes.h: known mistakes. autograder/mistakes/<lab>/<name>.toml is the
+// lab's solution with one mistake students really make, written as the
+// change itself, and a hint a student can act on:
+//
+//   hint = """Texel centres sit at i + 0.5: ..."""
+//   [[change]]
+//   file = "filters.glsl"
+//   find = '''...the solution's lines...'''      (must occur exactly once)
+//   replace = '''...the same lines, mistaken...'''
 //
 // `texmap goldens` records each mistake's signature beside the goldens
 // (golden/<lab>/mistakes.json and golden/<lab>/mistakes/<name>/*.png): the
@@ -15,11 +22,21 @@
 
 namespace texmap {
 
-struct Mistake {
-    std::string name, dir, hint;
+struct MistakeChange {
+    std::string file, find, replace;
+    int line = 0;  // of the [[change]] in the .toml
 };
 
-std::vector<Mistake> loadMistakes(const Lab& lab);  // sorted by name; folders without hint.txt are skipped
+struct Mistake {
+    std::string name, path, hint;
+    std::vector<MistakeChange> changes;
+};
+
+std::vector<Mistake> loadMistakes(const Lab& lab);  // sorted by name; throws Error with file:line
+// Writes the lab's student files from `solutionDir` with the mistake applied
+// into `outDir`. Throws Error naming the .toml line whose `find` text the
+// solution no longer holds exactly once.
+void writeMistake(const Lab& lab, const Mistake& mistake, const std::string& solutionDir, const std::string& outDir);
 std::string mistakesHash(const Lab& lab);
 std::string signaturesPath(const std::string& lab);
 std::string mistakeImagePath(const std::string& lab, const std::string& mistake, const TestSpec& test);

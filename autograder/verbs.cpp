@@ -15,6 +15,7 @@
 #include "formats.h"
 #include "goldens.h"
 #include "grader.h"
+#include "mistakes.h"
 #include "report_html.h"
 
 namespace texmap {
@@ -49,35 +50,27 @@ static int mutants(const GradeOptions& options) {
                                       [](const TestResult& t) { return t.verdict == Verdict::Pass; });
     std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
                 solution.maxScore());
-    for (const auto& labDir : fs::directory_iterator(projectRoot() + "/autograder/mistakes")) {
-        std::vector<fs::path> dirs;
-        for (const auto& m : fs::directory_iterator(labDir.path())) dirs.push_back(m.path());
-        std::sort(dirs.begin(), dirs.end());
-        for (const auto& m : dirs) {
+    fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
+    for (const TestPlan& plan : loadPlans(projectRoot())) {
+        const Lab& lab = findLab(plan.lab);
+        for (const Mistake& m : loadMistakes(lab)) {
+            // The mistaken files, graded as that lab's submission.
+            fs::remove_all(tmp);
+            writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / lab.id).string());
             GradeOptions o = options;
-            o.labs = {labDir.path().filename().string()};
-            o.matchMistakes = false;
-            // A mistake folder holds the lab's student files: grade it as that lab's submission.
-            fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
-            fs::remove_all(tmp);
-            fs::create_directories(tmp);
-            fs::create_directory_symlink(m, tmp / labDir.path().filename());
-            fs::path copy = tmp / "submission";
-            fs::create_directories(copy / labDir.path().filename());
-            for (const auto& f : fs::directory_iterator(m)) fs::copy_file(f.path(), copy / labDir.path().filename() / f.path().filename());
-            GradeResult r = gradeSubmission(copy.string(), o);
-            fs::remove_all(tmp);
+            o.labs = {lab.id};
+            GradeResult r = gradeSubmission(tmp.string(), o);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
             total++;
             if (!failed.empty()) caught++;
-            std::printf("  %-12s %-32s %s", labDir.path().filename().c_str(), m.filename().c_str(),
-                        failed.empty() ? "NOT CAUGHT\n" : "caught by");
+            std::printf("  %-12s %-32s %s", lab.id.c_str(), m.name.c_str(), failed.empty() ? "NOT CAUGHT\n" : "caught by");
             for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
             if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
         }
     }
+    fs::remove_all(tmp);
     std::printf("mutation score: %d/%d known mistakes caught\n", caught, total);
     return caught == total && solutionPasses ? 0 : 1;
 }
