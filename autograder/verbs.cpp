@@ -84,6 +84,8 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     grade->add_option("-o,--out", g->out, "Write the result to this file (atomically) instead of stdout");
     grade->add_option("--report", g->report, "Write an HTML report with images into this folder");
     grade->add_option("--lab", g->options.labs, "Grade only this lab (repeatable)");
+    grade->add_option("--memory-limit", g->options.memoryLimitMiB, "Address space per grading worker, MiB")
+        ->check(CLI::Range(64.0, 65536.0));
     grade->add_option("--backend", g->options.backend, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     grade->get_option("--solution")->excludes("--shaders");
     verbs.add(grade, [g] { return texmap::grade(*g); });

@@ -81,6 +81,10 @@ public:
                 r = result(plan_.tests[i], Verdict::CompileError, e.what());
             } catch (const Error& e) {
                 r = result(plan_.tests[i], Verdict::Crash, std::string("grader error: ") + e.what());
+            } catch (const std::bad_alloc&) {
+                r = result(plan_.tests[i], Verdict::Crash, "the renderer ran out of memory");
+            } catch (const std::exception& e) {
+                r = result(plan_.tests[i], Verdict::Crash, std::string("the renderer failed: ") + e.what());
             }
             r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             send(fd_, {{"result", toJson(r)}});
@@ -245,7 +249,13 @@ void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDi
     setrlimit(RLIMIT_AS, &limit);
 #endif
     Program::setWarnings(false);  // a stub leaves uniforms unused; that is no news to a student
-    Worker(lab, plan, shaderDir, fd, options).run(from);
+    // Whatever happens, the worker ends here: returning would run the
+    // parent's code (and its clean-up) in this process.
+    try {
+        Worker(lab, plan, shaderDir, fd, options).run(from);
+    } catch (...) {
+    }
+    _exit(4);
 }
 
 }  // namespace texmap

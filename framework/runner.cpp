@@ -62,6 +62,7 @@ struct Runner {
     std::unique_ptr<Mesh> square;
     std::unique_ptr<OrbitControl> orbit;
     bool orbiting = false, moved = false, showReference = false, showDifference = false, panel = true;
+    bool screenshotPending = false;
     double lastX = 0, lastY = 0, frameMs = 0;
     int step = 1;
     float gain = 8;
@@ -118,7 +119,7 @@ struct Runner {
             if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) setStep(key - GLFW_KEY_0);
             if (key == GLFW_KEY_C) showReference = !showReference;
             if (key == GLFW_KEY_D) showDifference = !showDifference;
-            if (key == GLFW_KEY_S) screenshot();
+            if (key == GLFW_KEY_S) screenshotPending = true;  // saved once this frame is drawn
             if (key == GLFW_KEY_R) orbit = std::make_unique<OrbitControl>(scene->camera), moved = false;
             if (key == GLFW_KEY_H) panel = !panel;
             if (key == GLFW_KEY_ESCAPE) window.close();
@@ -246,6 +247,7 @@ struct Runner {
             if (reference) reference->poll();
             if (program->program()) renderScene(*program, *image);
             if (reference && reference->program()) renderScene(*reference, *referenceImage);
+            if (screenshotPending) screenshot(), screenshotPending = false;
             int width, height;
             window.framebufferSize(width, height);
             presentImage(width, height);

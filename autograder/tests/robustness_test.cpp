@@ -86,23 +86,27 @@ TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     EXPECT_LT(r.seconds, 30) << "the timeout must cut the loop short";
 }
 
-TEST(Robustness, ADriverCrashIsAVerdictNotACrashOfTheGrader) {
+TEST(Robustness, ARendererThatCrashesCostsOnlyItsTests) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ASan builds run workers without an address-space cap";
+#endif
+    // With its address space capped at 400 MiB, llvmpipe dies (SIGSEGV) as
+    // it sets up: a driver crash on demand, the same on every machine here.
     test::PrivateRoot root("01-filters", kThreeTests);
     test::TempDir sub;
-    // A two-million-float local array: llvmpipe dies with SIGSEGV on it.
-    test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
-        size_t at = text.find("int wrapIndex(int i, int size, int mode) {\n");
-        ASSERT_NE(at, std::string::npos);
-        text.insert(at + 44, "    float big[2000000];\n    for (int k = 0; k < 2000000; ++k) big[k] = float(k * i);\n"
-                             "    if (big[i & 1023] > 5.0) return 0;\n");
-    });
-    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
+    test::plantLab(sub.path, "01-filters", true);
+    GradeOptions o;
+    o.memoryLimitMiB = 400;
+    GradeResult r = gradeSubmission(sub.path, o);
     ASSERT_EQ(r.tests.size(), 3u);
     for (const auto& t : r.tests) {
-        EXPECT_TRUE(t.verdict == Verdict::Crash || t.verdict == Verdict::CompileError) << t.id << ": " << t.output;
+        EXPECT_EQ(t.verdict, Verdict::Crash) << t.id << ": " << t.output;
         EXPECT_EQ(t.score, 0);
+        EXPECT_FALSE(t.output.empty());
     }
-    EXPECT_EQ(byId(r, "function:wrapIndex").verdict, Verdict::Crash);
+    // The grader itself is fine, and so is the staging copy it grades from.
+    o.memoryLimitMiB = 4096;
+    EXPECT_EQ(gradeSubmission(sub.path, o).score(), 3);
 }
 
 TEST(Robustness, MissingFilesCostOnlyTheirLab) {
