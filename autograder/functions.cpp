@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
 #include "framebuffer.h"
@@ -102,6 +103,15 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
         }
     }
     return check;
+}
+
+std::string format(const char* pattern, ...) {
+    char buf[512];
+    va_list args;
+    va_start(args, pattern);
+    std::vsnprintf(buf, sizeof buf, pattern, args);
+    va_end(args);
+    return buf;
 }
 
 std::string showNumbers(const glm::dvec4& v, int components) {

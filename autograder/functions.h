@@ -55,5 +55,7 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
                            const std::vector<glm::vec4>& outputs, double tolerance);
 
 std::string showNumbers(const glm::dvec4& v, int components);
+// printf into a string, for the suites' call descriptions.
+std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace texmap

@@ -2,7 +2,6 @@
 // definitions in double precision: the texture matrix flips t, the first
 // try uses x and y, and latitude-longitude follows framework/mesh.cpp.
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "filters_reference.h"
@@ -12,16 +11,6 @@
 
 namespace texmap {
 namespace {
-
-std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* pattern, ...) {
-    char buf[256];
-    va_list args;
-    va_start(args, pattern);
-    std::vsnprintf(buf, sizeof buf, pattern, args);
-    va_end(args);
-    return buf;
-}
 
 const double kPi = 3.14159265358979323846;
 

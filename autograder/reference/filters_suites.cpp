@@ -2,7 +2,6 @@
 // and huge coordinates, exact texel edges, 1x1 and non-power-of-two
 // textures) and the expected values from filters_reference.cpp.
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "filters_reference.h"
@@ -28,16 +27,6 @@ const char* wrapName(int mode) {
         case kClampToEdge: return "CLAMP_TO_EDGE";
         default: return "CLAMP_TO_BORDER";
     }
-}
-
-std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* pattern, ...) {
-    char buf[256];
-    va_list args;
-    va_start(args, pattern);
-    std::vsnprintf(buf, sizeof buf, pattern, args);
-    va_end(args);
-    return buf;
 }
 
 // The three texel-code textures the sampler probes read, on units 0..2.
