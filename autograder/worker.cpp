@@ -36,21 +36,6 @@ void send(int fd, const nlohmann::json& j) {
     }
 }
 
-std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, pattern, a, b, c);
-    return buf;
-}
-
-// Share of pixels that are the TODO placeholder's magenta, in a float image
-// (the worker renders float; ConstIterator<float> reads the buffer as floats).
-double placeholderShare(const OIIO::ImageBuf& image) {
-    long magenta = 0, all = 0;
-    for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p, ++all)
-        if (p[0] > 0.9f && p[1] < 0.1f && p[2] > 0.9f) magenta++;
-    return all ? double(magenta) / double(all) : 0;
-}
-
 class Worker {
 public:
     Worker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, int fd, const GradeOptions& options)
@@ -148,15 +133,15 @@ private:
         std::string& out = r.output;
         out = "scene " + s.name + " (step " + std::to_string(step) + "): ";
         if (c.sizeMismatch) return out += "image size differs from the golden image", r;
-        out += fmt("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail, s.failPercent);
-        out += fmt("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
-        if (c.nonFinite) out += fmt("; %.0f pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", double(c.nonFinite));
+        out += format("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail, s.failPercent);
+        out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
+        if (c.nonFinite) out += format("; %ld pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite);
         if (ok) return r;
         float mine[4], want[4];
         yours.getpixel(c.worstX, c.worstY, mine);
         golden.getpixel(c.worstX, c.worstY, want);
-        out += "\n  worst pixel " + fmt("(%.0f, %.0f)", c.worstX, c.worstY) + " (from the top left): yours " +
-               fmt("(%.3f, %.3f, %.3f)", mine[0], mine[1], mine[2]) + ", expected " + fmt("(%.3f, %.3f, %.3f)", want[0], want[1], want[2]);
+        out += "\n  worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
+               format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " + format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
         if (placeholderShare(yours) > 0.2) {
             out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
         } else if (!s.hint.empty()) {

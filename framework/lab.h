@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "image.h"
 #include "program.h"
 #include "scene.h"
 
@@ -55,6 +56,10 @@ struct Lab {
 bool registerLab(Lab lab);
 const std::vector<Lab>& allLabs();
 const Lab& findLab(const std::string& id);  // also accepts "01" or "filters"; throws Error
+
+// Share of pixels in `image` that show the TODO placeholder (magenta, the
+// TODO_COLOR of every lab's common.glsl): unfinished work, not a wrong answer.
+double placeholderShare(const OIIO::ImageBuf& image);
 
 // The repository root: $TEXMAP_ROOT, else the source tree this was built from.
 std::string projectRoot();

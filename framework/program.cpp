@@ -161,14 +161,14 @@ Program& Program::operator=(Program&& o) noexcept {
 
 GLint Program::uniform(const char* name, bool warn) {
     auto it = locations_.find(name);
-    if (it != locations_.end()) return it->second;
-    GLint location = glGetUniformLocation(id_, name);
-    if (!warn) return location;  // not cached, so a later set() still warns once
-    if (location < 0 && warnings)
+    if (it == locations_.end()) it = locations_.emplace(name, Location{glGetUniformLocation(id_, name), false}).first;
+    Location& l = it->second;
+    if (l.location < 0 && warn && warnings && !l.warned) {
         std::fprintf(stderr, "warning: uniform '%s' is not active in the program (misspelt, or "
                      "unused so the compiler removed it)\n", name);
-    locations_.emplace(name, location);
-    return location;
+        l.warned = true;
+    }
+    return l.location;
 }
 
 void Program::set(const char* n, int v) { glUniform1i(uniform(n), v); }

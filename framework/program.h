@@ -74,7 +74,11 @@ private:
     friend Program compileProgram(const std::vector<ShaderFile>&, const std::vector<ShaderFile>&,
                                   const std::string&);
     GLuint id_ = 0;
-    std::unordered_map<std::string, GLint> locations_;
+    struct Location {
+        GLint location;
+        bool warned;
+    };
+    std::unordered_map<std::string, Location> locations_;  // every name looked up, found or not
 };
 
 // Compiles and links; throws ShaderError with every message mapped to its file and line.

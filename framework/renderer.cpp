@@ -57,8 +57,9 @@ void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) 
     auto it = textures_.find(name);
     if (it == textures_.end()) return;
     it->second.sampler = sampler;
-    applySampler(it->second.texture, sampler);
-    if (it->second.texture.levels() > 1) stats_.mipChains = std::max(stats_.mipChains, 1);
+    applySampler(it->second.texture, sampler);  // may build the mip chain now
+    stats_.mipChains = 0;
+    for (const auto& [ignored, slot] : textures_) stats_.mipChains += slot.texture.levels() > 1;
 }
 
 Sampler SceneRenderer::sampler(const std::string& name) const {

@@ -108,11 +108,6 @@ static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
     return ok;
 }
 
-static double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
-
 static int benchContext(int runs) {
     if (allLabs().empty()) throw Error("bench-context needs a lab to draw its first frame");
     std::printf("context creation and first frame (lab %s, scenes/bench.toml), %d fresh processes each\n",

@@ -26,15 +26,6 @@ std::vector<std::string> scenesOf(const Lab& lab) {
     return out;
 }
 
-// `image` must be float: ConstIterator<float> reads the buffer as floats.
-double magentaShare(const OIIO::ImageBuf& image) {
-    EXPECT_EQ(image.spec().format, OIIO::TypeDesc::FLOAT);
-    long magenta = 0, all = 0;
-    for (OIIO::ImageBuf::ConstIterator<float> p(image); !p.done(); ++p, ++all)
-        if (p[0] > 0.9f && p[1] < 0.1f && p[2] > 0.9f) magenta++;
-    return double(magenta) / double(all);
-}
-
 std::string read(const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;
@@ -53,7 +44,7 @@ TEST(Labs, StubsCompileRunAndShowThePlaceholder) {
             scene.format = ColorFormat::RGBA32F;
             for (int step = 1; step <= lab.lastStep(); ++step) {
                 OIIO::ImageBuf image = renderScene(scene, lab, stub, step);
-                most = std::max(most, magentaShare(image));
+                most = std::max(most, placeholderShare(image));
             }
         }
         EXPECT_GT(most, 0.2) << lab.id << ": no step of any scene shows the magenta placeholder";
@@ -72,7 +63,7 @@ TEST(Labs, SolutionsRenderEverySceneAtEveryStepWithoutNaNOrInf) {
             for (int step = 1; step <= lab.lastStep(); ++step, ++images) {
                 OIIO::ImageBuf image = renderScene(scene, lab, solution, step);
                 EXPECT_EQ(countNonFinite(image), 0) << path << " step " << step;
-                EXPECT_LT(magentaShare(image), 0.01) << path << " step " << step << " shows the placeholder";
+                EXPECT_LT(placeholderShare(image), 0.01) << path << " step " << step << " shows the placeholder";
             }
         }
     }
