@@ -45,9 +45,11 @@ add_subdirectory(framework)
 add_subdirectory(labs)
 add_subdirectory(autograder)
 
-add_executable(texmap framework/cli/main.cpp framework/cli/verbs_framework.cpp ${TEXMAP_LAB_SOURCES})
+# The application sits on top: it may include every layer, none includes it.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(texmap ${app_sources})
 target_compile_options(texmap PRIVATE ${TEXMAP_WARNINGS})
-target_link_libraries(texmap PRIVATE texmap_autograder texmap_references texmap_labs texmap_framework CLI11::CLI11)
+target_link_libraries(texmap PRIVATE texmap_autograder texmap_suites texmap_labs texmap_framework CLI11::CLI11)
 
 # Tests that drive the real program: the runner window, Gradescope, mutants.
 foreach(test runner_test delivery_test)

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "error.h"
+#include "files.h"
 #include "formats.h"
 #include "program.h"
 #include "report_html.h"
@@ -21,10 +22,11 @@ namespace fs = std::filesystem;
 
 std::string graderKey() {
     std::vector<std::string> files;
-    for (const char* folder : {"/autograder/plans", "/autograder/golden", "/autograder/mistakes", "/autograder/probes"}) {
+    for (const char* folder :
+         {"/autograder/plans", "/autograder/golden", "/autograder/mistakes", "/autograder/probes"}) {
         std::error_code ec;
-        for (auto it = fs::recursive_directory_iterator(projectRoot() + folder, ec); it != fs::recursive_directory_iterator();
-             it.increment(ec))
+        for (auto it = fs::recursive_directory_iterator(projectRoot() + folder, ec);
+             it != fs::recursive_directory_iterator(); it.increment(ec))
             if (it->is_regular_file()) files.push_back(it->path().string());
     }
     std::sort(files.begin(), files.end());

@@ -68,8 +68,8 @@ ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf&
             if (plain >= 1e9) c.nonFinite++, plain = 1;
             sum += plain, sumSquares += plain * plain;
             c.maxError = std::max(c.maxError, plain);
-            double e = plain <= fail ? plain
-                                     : std::max(bestInNeighbourhood(a, b, x, y), bestInNeighbourhood(b, a, x, y));
+            double e =
+                plain <= fail ? plain : std::max(bestInNeighbourhood(a, b, x, y), bestInNeighbourhood(b, a, x, y));
             if (e > c.maxNeighbourhoodError) c.maxNeighbourhoodError = e, c.worstX = x, c.worstY = y;
             if (e > fail) c.failed++;
         }

@@ -1,18 +1,20 @@
 #include "export.h"
 
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "error.h"
+#include "files.h"
 #include "formats.h"
 #include "goldens.h"
+#include "graded.h"
 #include "lab.h"
 #include "plan.h"
 #include "program.h"
@@ -36,7 +38,7 @@ static std::string publicPlan(const std::string& path, int& hidden, std::set<std
                 TestSpec s;
                 s.name = (*t)["scene"].value_or(std::string());
                 s.step = (*t)["step"].value_or(0);
-                hiddenGoldens.insert(fs::path(goldenPath(parsed.lab, s)).filename().string());
+                hiddenGoldens.insert(goldenFile(s));
             }
             list->erase(list->begin() + long(i));
             hidden++;
@@ -59,7 +61,8 @@ ExportSummary exportStudent(const std::string& outDir) {
     for (const auto& e : fs::directory_iterator(root / "autograder/plans"))
         plans[e.path().filename().string()] = publicPlan(e.path().string(), summary.hiddenTests, hiddenGoldens);
     // The grader's own tests need solutions/ and would only fail there.
-    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/tests", "out"};
+    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/tests",
+                                            "out"};
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
         fs::path rel = fs::relative(it->path(), root);
         if (leaveOut.count(rel.string()) || it->is_symlink()) {
@@ -82,8 +85,7 @@ ExportSummary exportStudent(const std::string& outDir) {
             nlohmann::json manifest = nlohmann::json::parse(readTextFile(it->path().string()));
             for (const auto& name : hiddenGoldens) manifest["images"].erase(name);
             writeFileAtomic(target.string(), manifest.dump(2) + "\n");
-        }
-        else {
+        } else {
             fs::copy_file(it->path(), target);
         }
         fs::permissions(target, fs::status(it->path()).permissions());

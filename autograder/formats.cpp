@@ -23,10 +23,18 @@ std::string xmlEscape(const std::string& s) {
     std::string out;
     for (char c : s) {
         switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
             default:
                 // XML 1.0 forbids most control characters, even escaped.
                 if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
@@ -37,30 +45,10 @@ std::string xmlEscape(const std::string& s) {
 
 }  // namespace
 
-void writeFileAtomic(const std::string& path, const std::string& text) {
-    namespace fs = std::filesystem;
-    fs::path target(path);
-    std::error_code ec;
-    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-    fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            fs::remove(temp, ec);
-            throw Error(where(path) + "cannot write");
-        }
-    }
-    fs::rename(temp, target, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw Error(where(path) + "cannot write: " + ec.message());
-    }
-}
-
 std::string formatText(const GradeResult& r, bool color) {
-    auto paint = [&](const std::string& s, const char* code) { return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s; };
+    auto paint = [&](const std::string& s, const char* code) {
+        return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s;
+    };
     std::string out;
     std::map<std::string, std::pair<double, double>> perLab;
     char line[512];
@@ -75,7 +63,8 @@ std::string formatText(const GradeResult& r, bool color) {
     }
     out += "\n";
     for (const auto& [lab, s] : perLab) out += lab + ": " + fixed(s.first) + " / " + fixed(s.second) + "\n";
-    out += paint("total: " + fixed(r.score()) + " / " + fixed(r.maxScore()), "1") + "  (" + fixed(r.seconds, 1) + " s)\n";
+    out +=
+        paint("total: " + fixed(r.score()) + " / " + fixed(r.maxScore()), "1") + "  (" + fixed(r.seconds, 1) + " s)\n";
     bool first = true;
     for (const auto& t : r.tests) {
         if (t.verdict == Verdict::Pass) continue;
@@ -94,8 +83,10 @@ std::string formatText(const GradeResult& r, bool color) {
 std::string formatJUnit(const GradeResult& r) {
     long failures = 0, errors = 0;
     for (const auto& t : r.tests) {
-        if (t.verdict == Verdict::Fail) failures++;
-        else if (t.verdict != Verdict::Pass) errors++;
+        if (t.verdict == Verdict::Fail)
+            failures++;
+        else if (t.verdict != Verdict::Pass)
+            errors++;
     }
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"texmap\" tests=\"" +
                       std::to_string(r.tests.size()) + "\" failures=\"" + std::to_string(failures) + "\" errors=\"" +
@@ -131,14 +122,10 @@ nlohmann::json formatGradescope(const GradeResult& r) {
     }
     std::string summary = "Texmap Labs autograder. Renderer: " + r.renderer + ".";
     for (const auto& n : r.notes) summary += "\nNote: " + n;
-    if (!r.ignored.empty()) summary += "\nIgnored " + std::to_string(r.ignored.size()) + " other file(s) in the submission.";
-    return {{"score", r.score()},
-            {"execution_time", r.seconds},
-            {"output", summary},
-            {"output_format", "text"},
-            {"visibility", "visible"},
-            {"stdout_visibility", "hidden"},
-            {"tests", tests}};
+    if (!r.ignored.empty())
+        summary += "\nIgnored " + std::to_string(r.ignored.size()) + " other file(s) in the submission.";
+    return {{"score", r.score()},      {"execution_time", r.seconds},   {"output", summary}, {"output_format", "text"},
+            {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};
 }
 
 std::string formatResult(const GradeResult& r, const std::string& format) {

@@ -5,6 +5,7 @@
 #pragma once
 #include <string>
 
+#include "files.h"
 #include "grader.h"
 
 namespace texmap {
@@ -13,8 +14,5 @@ std::string formatText(const GradeResult& r, bool color);
 std::string formatJUnit(const GradeResult& r);
 nlohmann::json formatGradescope(const GradeResult& r);
 std::string formatResult(const GradeResult& r, const std::string& format);  // "text", "json", "junit", "gradescope"
-
-// Writes `text` to a temporary file beside `path` and renames it into place.
-void writeFileAtomic(const std::string& path, const std::string& text);
 
 }  // namespace texmap

@@ -2,12 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
-#include "framebuffer.h"
-#include "mesh.h"
-#include "texture.h"
+#include "error.h"
 
 namespace texmap {
 
@@ -17,13 +13,18 @@ static std::vector<FunctionSuite>& suites() {
 }
 
 bool registerFunctionSuite(FunctionSuite suite) {
+    suite.parsed = parseSignature(suite.signature);
+    bool samplerInput = false;
+    for (const GlslParam& p : suite.parsed.params) samplerInput |= p.type == GlslType::Sampler2D;
+    if (samplerInput && suite.samplers.empty())
+        throw Error("function suite " + suite.parsed.name + ": a sampler2D input needs the samplers it chooses among");
     suites().push_back(std::move(suite));
     return true;
 }
 
 const FunctionSuite* findFunctionSuite(const std::string& lab, const std::string& name) {
     for (const auto& s : suites())
-        if (s.lab == lab && s.name == name) return &s;
+        if (s.lab == lab && s.name() == name) return &s;
     return nullptr;
 }
 
@@ -34,94 +35,105 @@ std::vector<const FunctionSuite*> functionSuites(const std::string& lab) {
     return out;
 }
 
-Program compileProbe(const Lab& lab, const FunctionSuite& suite, const std::string& shaderDir) {
-    ProgramFiles files;
-    files.vertex = {projectRoot() + "/autograder/probes/probe.vert"};
-    for (const auto& f : lab.libraryFiles) files.fragment.push_back(lab.folder() + "/" + f);
-    for (const auto& f : lab.studentFiles) files.fragment.push_back(shaderDir + "/" + f);
-    files.fragment.push_back(projectRoot() + "/autograder/probes/" + lab.id + "/" + suite.name + ".frag");
-    return loadProgram(files);
-}
-
-// Cases as a float texture, one per texel, rows of `width`.
-static Texture caseTexture(const std::vector<FunctionCase>& cases, int width, bool second) {
-    int height = int((cases.size() + size_t(width) - 1) / size_t(width));
-    OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::FLOAT));
-    for (size_t i = 0; i < cases.size(); ++i) {
-        const glm::vec4& v = second ? cases[i].in1 : cases[i].in0;
-        image.setpixel(int(i % size_t(width)), int(i / size_t(width)), &v[0]);
-    }
-    Sampler nearest;
-    nearest.minFilter = nearest.magFilter = GL_NEAREST;
-    // AsStored: case i sits at texel (i % width, i / width), as gl_FragCoord sees it.
-    return createTexture(image, ImageRows::AsStored, nearest);
-}
-
-std::vector<glm::vec4> runProbe(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases) {
-    const int width = 64, height = int((cases.size() + 63) / 64);
-    probe.use();
-    std::shared_ptr<void> keep = suite.bind ? suite.bind(probe) : nullptr;
-    // Units 0..3 belong to the suite's own textures; the cases go on 6 and 7.
-    glActiveTexture(GL_TEXTURE6);
-    Texture in0 = caseTexture(cases, width, false);
-    glActiveTexture(GL_TEXTURE7);
-    Texture in1 = caseTexture(cases, width, true);
-    glActiveTexture(GL_TEXTURE0);
-    probe.setIfActive("cases0", 6);
-    probe.setIfActive("cases1", 7);
-    Framebuffer target(width, height, ColorFormat::RGBA32F, false);
-    target.bind();
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT);
-    static Mesh* square = nullptr;  // the worker draws many probes; one square serves them all
-    if (!square) square = new Mesh(makeSquare());
-    square->draw();
-    OIIO::ImageBuf image = target.read();  // top row first: flip back to GL rows
-    std::vector<glm::vec4> out(cases.size());
-    for (size_t i = 0; i < cases.size(); ++i)
-        image.getpixel(int(i % size_t(width)), height - 1 - int(i / size_t(width)), &out[i][0], 4);
+Outputs FunctionSuite::flatten(const std::vector<Value>& values) const {
+    Outputs out;
+    for (const Value& v : values) out.insert(out.end(), v.v.begin(), v.v.end());
     return out;
 }
 
+std::string FunctionSuite::showOutputs(const Outputs& out) const {
+    if (show) return show(out);
+    std::vector<GlslType> types = parsed.outputs();
+    std::vector<std::string> names = parsed.outputNames();
+    std::string s;
+    size_t k = 0;
+    for (size_t i = 0; i < types.size(); ++i) {
+        if (k + size_t(componentCount(types[i])) > out.size()) break;
+        s += (i ? ", " : "") + (names[i].empty() ? "" : names[i] + " = ") + showValue(types[i], &out[k]);
+        k += size_t(componentCount(types[i]));
+    }
+    return s;
+}
+
+std::string checkCaseShapes(const FunctionSuite& suite, const std::vector<FunctionCase>& cases) {
+    std::vector<GlslType> in = suite.parsed.inputs(), out = suite.parsed.outputs();
+    auto fits = [](const std::vector<Value>& values, const std::vector<GlslType>& types) {
+        if (values.size() != types.size()) return false;
+        for (size_t i = 0; i < types.size(); ++i)
+            if (values[i].v.size() != size_t(componentCount(types[i]))) return false;
+        return true;
+    };
+    for (const FunctionCase& c : cases) {
+        if (!fits(c.in, in)) return c.call + ": its inputs do not fit " + suite.signature;
+        if (!fits(c.expected, out)) return c.call + ": its expected outputs do not fit " + suite.signature;
+    }
+    return "";
+}
+
+long FunctionCheck::firstWrong() const {
+    auto it = std::find(caseWrong.begin(), caseWrong.end(), true);
+    return it == caseWrong.end() ? -1 : long(it - caseWrong.begin());
+}
+
+// The largest difference of a case's outputs from what it expects; NaN and
+// infinity count as infinitely far.
+static double caseError(const Outputs& got, const Outputs& want, bool& finite) {
+    double worst = 0;
+    finite = true;
+    for (size_t k = 0; k < want.size() && k < got.size(); ++k) {
+        if (!std::isfinite(got[k])) finite = false;
+        worst = std::max(worst, std::fabs(got[k] - want[k]));
+    }
+    return finite ? worst : INFINITY;
+}
+
 FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
-                           const std::vector<glm::vec4>& outputs, double tolerance) {
+                           const std::vector<Outputs>& outputs, double tolerance) {
     FunctionCheck check;
     check.total = long(cases.size());
+    check.caseWrong.assign(cases.size(), false);
     for (size_t i = 0; i < cases.size(); ++i) {
-        double worst = 0;
-        bool finite = true;
-        for (int c = 0; c < suite.components; ++c) {
-            double got = outputs[i][c], want = cases[i].expected[c];
-            if (!std::isfinite(got)) finite = false;
-            worst = std::max(worst, std::fabs(got - want));
-        }
-        if (!finite) check.nonFinite++, worst = INFINITY;
-        check.maxError = std::max(check.maxError, worst);
-        if (!(worst <= tolerance + cases[i].tolerance)) {
-            if (check.firstWrong < 0) check.firstWrong = long(i);
-            check.wrong++;
-        }
+        bool finite;
+        double error = caseError(outputs[i], suite.flatten(cases[i].expected), finite);
+        if (!finite) check.nonFinite++;
+        check.maxError = std::max(check.maxError, error);
+        if (!(error <= tolerance + cases[i].tolerance)) check.caseWrong[i] = true, check.wrong++;
     }
     return check;
 }
 
-std::string format(const char* pattern, ...) {
-    char buf[512];
-    va_list args;
-    va_start(args, pattern);
-    std::vsnprintf(buf, sizeof buf, pattern, args);
-    va_end(args);
-    return buf;
+std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
+                                        const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit) {
+    std::vector<std::string> lines;
+    for (size_t i = 0; i < cases.size() && int(lines.size()) < limit; ++i)
+        if (check.caseWrong[i])
+            lines.push_back(cases[i].call + " returned " + suite.showOutputs(outputs[i]) + ", expected " +
+                            suite.showOutputs(suite.flatten(cases[i].expected)));
+    return lines;
 }
 
-std::string showNumbers(const glm::dvec4& v, int components) {
-    std::string s = components > 1 ? "(" : "";
-    for (int c = 0; c < components; ++c) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", v[c]);
-        s += (c ? ", " : "") + std::string(buf);
+nlohmann::json recordWrongOutputs(const std::vector<Outputs>& outputs, const FunctionCheck& check) {
+    nlohmann::json wrong = nlohmann::json::array();
+    for (size_t i = 0; i < outputs.size() && wrong.size() < 32; ++i)
+        if (check.caseWrong[i]) wrong.push_back({i, outputs[i]});  // nlohmann writes NaN and infinity as null
+    return wrong;
+}
+
+bool matchesRecordedOutputs(const nlohmann::json& recorded, const std::vector<FunctionCase>& cases,
+                            const std::vector<Outputs>& outputs, double tolerance) {
+    if (!recorded.is_array() || recorded.empty()) return false;
+    for (const auto& entry : recorded) {
+        size_t i = entry[0].get<size_t>();
+        if (i >= outputs.size() || entry[1].size() != outputs[i].size()) return false;
+        for (size_t k = 0; k < outputs[i].size(); ++k) {
+            const auto& w = entry[1][k];
+            double got = outputs[i][k];
+            bool same = w.is_number() ? std::fabs(got - w.get<double>()) <= tolerance + cases[i].tolerance + 1e-6
+                                      : !std::isfinite(got);
+            if (!same) return false;
+        }
     }
-    return s + (components > 1 ? ")" : "");
+    return true;
 }
 
 }  // namespace texmap

@@ -1,61 +1,85 @@
 // functions.h: testing one student GLSL function on its own.
 //
-// A probe (autograder/probes/<lab>/<name>.frag) is a tiny main that reads
-// one case per pixel from two float textures (cases0, cases1), calls the
-// student's function and writes what it returned. It is compiled after the
-// lab's library files and the student's files, so it sees exactly what the
-// lab's own main shader sees. The expected values come from C++ double
-// precision references of the GL rules (autograder/reference/<lab>.cpp).
+// A suite names the function by its GLSL signature (signature.h), lists its
+// cases (inputs, the outputs a double-precision C++ reference expects, and
+// the call as a student would write it) and binds the textures its sampler
+// inputs choose among. The probe that runs the cases is generated from the
+// signature (probe.h). This file also holds the verdict on a run: which
+// cases are wrong, what to show for them, and whether the outputs are those
+// a known mistake gives (mistakes.h records them).
 #pragma once
-#include <glm/glm.hpp>
-
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "lab.h"
+#include "format.h"
 #include "program.h"
+#include "signature.h"
 
 namespace texmap {
 
 struct FunctionCase {
-    glm::vec4 in0{0}, in1{0};  // what the probe reads for this case
-    glm::dvec4 expected{0};
-    double tolerance = 0;  // added to the plan's tolerance: float rounding this case allows
-    std::string call;      // the call as a student would write it, for messages
+    std::vector<Value> in;        // one per input parameter, in order
+    std::vector<Value> expected;  // the return value (unless void), then each out parameter
+    double tolerance = 0;         // added to the plan's tolerance: float rounding this case allows
+    std::string call;             // the call as a student would write it, for messages
+    std::string group;            // what the case exercises, e.g. "negative i"
 };
+
+// Outputs of one case, flattened in the order of Signature::outputs().
+using Outputs = std::vector<double>;
 
 struct FunctionSuite {
-    std::string lab, name;  // name: the student function, and the probe's file name
-    int components = 4;     // how many output components are compared
+    std::string lab, task;  // "01-filters", "L1.1"
+    // The student function the plan names; empty: the signature's own.
+    std::string function;
+    std::string signature;  // "int wrapIndex(int i, int size, int mode)"
+    // The uniforms a sampler2D input chooses among: value k is samplers[k].
+    std::vector<std::string> samplers;
     std::function<std::vector<FunctionCase>()> cases;
     // With the probe in use: creates the textures it samples and sets its
-    // uniforms. What it returns is kept alive until the probe has drawn.
+    // uniforms (units 0..6). What it returns is kept until the probe has drawn.
     std::function<std::shared_ptr<void>(Program&)> bind;
-    // How an output is shown to a student ("7", "(0.25, 0.5)", ...).
-    std::function<std::string(const glm::dvec4&)> show;
+    // How one case's outputs read in a message; empty: by type (showOutputs).
+    std::function<std::string(const Outputs&)> show;
+    // GLSL defining the signature's function in terms of the student's, for
+    // a function tested as the lab uses it (a matrix applied to a point).
+    std::string adapter;
+
+    Signature parsed;  // filled in by registerFunctionSuite
+    const std::string& name() const { return function.empty() ? parsed.name : function; }
+    std::string showOutputs(const Outputs& out) const;
+    Outputs flatten(const std::vector<Value>& values) const;  // expected values, as outputs
 };
 
+// Parses the signature; throws Error if it or a field is wrong.
 bool registerFunctionSuite(FunctionSuite suite);
 const FunctionSuite* findFunctionSuite(const std::string& lab, const std::string& name);
 std::vector<const FunctionSuite*> functionSuites(const std::string& lab);
 
-// The probe program for `suite`, with the student files from `shaderDir`.
-Program compileProbe(const Lab& lab, const FunctionSuite& suite, const std::string& shaderDir);
-// Draws one pixel per case and returns what the function returned.
-std::vector<glm::vec4> runProbe(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases);
+// Every case's inputs and expected outputs against the signature: the first
+// problem, or "" (a mismatch is a bug in the suite, never the student's).
+std::string checkCaseShapes(const FunctionSuite& suite, const std::vector<FunctionCase>& cases);
 
 struct FunctionCheck {
     long wrong = 0, total = 0, nonFinite = 0;
-    double maxError = 0;      // over all cases, NaN counted as infinite
-    long firstWrong = -1;     // index of the first wrong case
+    double maxError = 0;          // over all cases, NaN counted as infinite
+    std::vector<bool> caseWrong;  // per case
+    long firstWrong() const;      // -1 when none
 };
 FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
-                           const std::vector<glm::vec4>& outputs, double tolerance);
+                           const std::vector<Outputs>& outputs, double tolerance);
+// "CALL returned X, expected Y" for up to `limit` wrong cases.
+std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
+                                        const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit);
 
-std::string showNumbers(const glm::dvec4& v, int components);
-// printf into a string, for the suites' call descriptions.
-std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
+// A known mistake's outputs on its first wrong cases (at most 32):
+// [[case index, [output floats]], ...], NaN and infinity as null.
+nlohmann::json recordWrongOutputs(const std::vector<Outputs>& outputs, const FunctionCheck& check);
+// Whether `outputs` are those recorded, within the tolerances.
+bool matchesRecordedOutputs(const nlohmann::json& recorded, const std::vector<FunctionCase>& cases,
+                            const std::vector<Outputs>& outputs, double tolerance);
 
 }  // namespace texmap

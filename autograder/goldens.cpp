@@ -1,29 +1,27 @@
 #include "goldens.h"
 
-#include <nlohmann/json.hpp>
-
-#include <cmath>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
+#include "compare.h"
 #include "context.h"
 #include "error.h"
-#include "compare.h"
+#include "files.h"
 #include "formats.h"
 #include "functions.h"
+#include "graded.h"
 #include "mistakes.h"
+#include "probe.h"
 #include "renderer.h"
 #include "submission.h"
 
 namespace texmap {
 
 namespace fs = std::filesystem;
-
-std::string goldenPath(const std::string& lab, const TestSpec& t) {
-    return projectRoot() + "/autograder/golden/" + lab + "/" + t.name + (t.step ? "@" + std::to_string(t.step) : "") + ".png";
-}
 
 std::string sceneHash(const std::string& scenePath) {
     Scene scene = loadScene(scenePath);
@@ -51,17 +49,14 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
     nlohmann::json all = nlohmann::json::object();
     fs::path dir = fs::temp_directory_path() / ("texmap-mistake-" + std::to_string(getpid()));
     for (const Mistake& m : loadMistakes(lab)) {
-        nlohmann::json sig = {{"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
+        nlohmann::json sig = {
+            {"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
         fs::remove_all(dir);
         writeMistake(lab, m, shaderDir(lab, true, ""), dir.string());
         Program program = loadProgram(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
         for (const TestSpec& t : plan.tests) {
             if (t.kind == "image") {
-                std::string scenePath = lab.folder() + "/scenes/" + t.name + ".toml";
-                Scene scene = loadScene(scenePath);
-                int step = t.step ? t.step : (scene.step ? scene.step : lab.lastStep());
-                scene.format = ColorFormat::RGBA32F;
-                OIIO::ImageBuf image = renderScene(scene, lab, program, step);
+                OIIO::ImageBuf image = renderGraded(gradedRender(lab, t), lab, program);
                 if (passes(compareImages(image, loadImage(goldenPath(lab.id, t)), t.fail), t.failPercent, t.hardFail))
                     continue;
                 saveImage(image, mistakeImagePath(lab.id, m.name, t));
@@ -73,16 +68,10 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
             if (!suite) throw Error(where(plan.path, t.line) + "no function suite '" + t.name + "'");
             std::vector<FunctionCase> cases = suite->cases();
             Program probe = compileProbe(lab, *suite, dir.string());
-            std::vector<glm::vec4> out = runProbe(*suite, probe, cases);
-            nlohmann::json wrong = nlohmann::json::array();
-            for (size_t i = 0; i < cases.size() && wrong.size() < 32; ++i) {
-                bool bad = false;
-                for (int k = 0; k < suite->components; ++k)
-                    bad |= !(std::fabs(out[i][k] - cases[i].expected[k]) <= t.tolerance + cases[i].tolerance);
-                if (bad) wrong.push_back({i, {out[i].x, out[i].y, out[i].z, out[i].w}});
-            }
-            if (wrong.empty()) continue;
-            sig["functions"][t.name] = wrong;
+            std::vector<Outputs> out = runProbe(*suite, probe, cases);
+            FunctionCheck check = checkOutputs(*suite, cases, out, t.tolerance);
+            if (!check.wrong) continue;
+            sig["functions"][t.name] = recordWrongOutputs(out, check);
             sig["fails"].push_back(t.id());
         }
         all[m.name] = sig;
@@ -99,21 +88,22 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
         const Lab& lab = findLab(plan.lab);
         std::string solution = shaderDir(lab, true, "");
         Program program = loadProgram(lab.programFiles(solution));
-        nlohmann::json manifest = {{"lab", lab.id}, {"renderer", context->info().renderer},
-                                   {"shader_hash", shaderHash(lab, solution)}, {"images", nlohmann::json::object()}};
+        nlohmann::json manifest = {{"lab", lab.id},
+                                   {"renderer", context->info().renderer},
+                                   {"shader_hash", shaderHash(lab, solution)},
+                                   {"images", nlohmann::json::object()}};
         for (const TestSpec& t : plan.tests) {
             if (t.kind != "image") continue;
-            std::string scenePath = lab.folder() + "/scenes/" + t.name + ".toml";
-            Scene scene = loadScene(scenePath);
-            int step = t.step ? t.step : (scene.step ? scene.step : lab.lastStep());
-            scene.format = ColorFormat::RGBA32F;  // the grader's own path: float, then 8 bits on saving
-            OIIO::ImageBuf image = renderScene(scene, lab, program, step);
+            GradedRender g = gradedRender(lab, t);
+            OIIO::ImageBuf image = renderGraded(g, lab, program);  // the grader's own path: float, 8 bits on saving
             if (long bad = countNonFinite(image))
-                throw Error(where(scenePath) + "the solution renders " + std::to_string(bad) + " NaN/Inf pixels");
-            std::string out = goldenPath(lab.id, t);
-            saveImage(image, out);
-            manifest["images"][fs::path(out).filename().string()] = {
-                {"scene", t.name}, {"step", step}, {"scene_hash", sceneHash(scenePath)}, {"visibility", t.visibility}};
+                throw Error(where(g.scenePath) + "the solution renders " + std::to_string(bad) + " NaN/Inf pixels");
+            saveImage(image, g.goldenPath);
+            manifest["images"][goldenFile(t)] = {{"scene", t.name},
+                                                 {"step", g.step},
+                                                 {"scene_hash", sceneHash(g.scenePath)},
+                                                 {"visibility", t.visibility}};
+            const std::string& out = g.goldenPath;
             std::printf("%s\n", fs::relative(out, projectRoot()).c_str());
             count++;
         }
@@ -143,13 +133,12 @@ std::vector<std::string> staleGoldens() {
             stale.push_back(lab.id + ": known mistakes changed since their signatures were made");
         for (const TestSpec& t : plan.tests) {
             if (t.kind != "image") continue;
-            std::string file = fs::path(goldenPath(lab.id, t)).filename().string();
+            std::string file = goldenFile(t);
             if (!fs::is_regular_file(goldenPath(lab.id, t)) || !manifest["images"].contains(file)) {
                 stale.push_back(lab.id + "/" + file + ": missing");
                 continue;
             }
-            std::string scenePath = lab.folder() + "/scenes/" + t.name + ".toml";
-            if (manifest["images"][file].value("scene_hash", "") != sceneHash(scenePath))
+            if (manifest["images"][file].value("scene_hash", "") != sceneHash(lab.scenePath(t.name)))
                 stale.push_back(lab.id + "/" + file + ": scene changed since the golden was made");
         }
     }

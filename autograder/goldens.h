@@ -11,8 +11,7 @@
 
 namespace texmap {
 
-std::string goldenPath(const std::string& lab, const TestSpec& test);
-std::string sceneHash(const std::string& scenePath);         // the scene file and the image files it names
+std::string sceneHash(const std::string& scenePath);                   // the scene file and the image files it names
 std::string shaderHash(const Lab& lab, const std::string& shaderDir);  // every file of the lab's program
 
 // Renders the goldens of every plan (or of `labs` only); returns how many.

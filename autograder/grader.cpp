@@ -22,7 +22,7 @@ const char* kVerdicts[] = {"pass", "fail", "compile-error", "timeout", "crash", 
 
 // Reads JSON lines from a worker, each within its deadline.
 class WorkerPipe {
-public:
+  public:
     WorkerPipe(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
     ~WorkerPipe() { stop(); }
 
@@ -69,7 +69,7 @@ public:
         return "";
     }
 
-private:
+  private:
     pid_t pid_;
     int fd_;
     std::string buffer_;
@@ -107,12 +107,13 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
         nlohmann::json e = worker.next(options.setupSeconds, timedOut);
         if (e.is_object() && e.contains("compile_error")) {
             for (; next < plan.tests.size(); ++next)
-                out.tests.push_back(blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
+                out.tests.push_back(
+                    blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
             return;
         }
         if (!e.is_object() || !e.contains("ready")) {
-            std::string why = timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds)
-                                       : worker.stop();
+            std::string why =
+                timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds) : worker.stop();
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
             for (; next < plan.tests.size(); ++next)
                 out.tests.push_back(blank(lab, plan.tests[next], timedOut ? Verdict::Timeout : Verdict::Crash,
@@ -131,10 +132,10 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
             }
             // Timed out or died: this test gets the verdict, a new worker takes the rest.
             std::string why = worker.stop();
-            out.tests.push_back(blank(lab, spec, timedOut ? Verdict::Timeout : Verdict::Crash,
-                                      timedOut ? "took longer than " + seconds(spec.timeLimit) +
-                                                     " (an endless loop in a shader?)"
-                                               : (why.empty() ? "the renderer died during this test" : why)));
+            out.tests.push_back(
+                blank(lab, spec, timedOut ? Verdict::Timeout : Verdict::Crash,
+                      timedOut ? "took longer than " + seconds(spec.timeLimit) + " (an endless loop in a shader?)"
+                               : (why.empty() ? "the renderer died during this test" : why)));
             next++;
             break;
         }
@@ -143,7 +144,9 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
 
 }  // namespace
 
-const char* verdictName(Verdict v) { return kVerdicts[int(v)]; }
+const char* verdictName(Verdict v) {
+    return kVerdicts[int(v)];
+}
 
 Verdict parseVerdict(const std::string& name) {
     for (int i = 0; i < 6; ++i)
@@ -164,9 +167,17 @@ double GradeResult::maxScore() const {
 }
 
 nlohmann::json toJson(const TestResult& t) {
-    return {{"lab", t.lab},       {"id", t.id},          {"kind", t.kind},       {"name", t.name},
-            {"visibility", t.visibility}, {"score", t.score}, {"max_score", t.maxScore}, {"seconds", t.seconds},
-            {"verdict", verdictName(t.verdict)}, {"output", t.output}, {"metrics", t.metrics}};
+    return {{"lab", t.lab},
+            {"id", t.id},
+            {"kind", t.kind},
+            {"name", t.name},
+            {"visibility", t.visibility},
+            {"score", t.score},
+            {"max_score", t.maxScore},
+            {"seconds", t.seconds},
+            {"verdict", verdictName(t.verdict)},
+            {"output", t.output},
+            {"metrics", t.metrics}};
 }
 
 TestResult testFromJson(const nlohmann::json& j) {
@@ -181,8 +192,14 @@ TestResult testFromJson(const nlohmann::json& j) {
 nlohmann::json toJson(const GradeResult& r) {
     nlohmann::json tests = nlohmann::json::array();
     for (const auto& t : r.tests) tests.push_back(toJson(t));
-    return {{"submission", r.submission}, {"hash", r.hash},       {"renderer", r.renderer}, {"score", r.score()},
-            {"max_score", r.maxScore()},  {"seconds", r.seconds}, {"ignored", r.ignored},   {"notes", r.notes},
+    return {{"submission", r.submission},
+            {"hash", r.hash},
+            {"renderer", r.renderer},
+            {"score", r.score()},
+            {"max_score", r.maxScore()},
+            {"seconds", r.seconds},
+            {"ignored", r.ignored},
+            {"notes", r.notes},
             {"tests", tests}};
 }
 

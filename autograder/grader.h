@@ -5,7 +5,6 @@
 // solutions/.
 #pragma once
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -28,11 +27,11 @@ struct TestResult {
 
 struct GradeOptions {
     std::string backend = "auto";
-    std::string reportDir;           // images for the HTML report, when set
-    std::vector<std::string> labs;   // only these (empty: every lab with a plan)
+    std::string reportDir;          // images for the HTML report, when set
+    std::vector<std::string> labs;  // only these (empty: every lab with a plan)
     bool matchMistakes = true;
     double memoryLimitMiB = 4096;
-    double setupSeconds = 30;        // context creation and compiling, per worker
+    double setupSeconds = 30;  // context creation and compiling, per worker
 };
 
 struct GradeResult {

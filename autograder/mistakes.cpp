@@ -7,8 +7,11 @@
 #include <fstream>
 
 #include "error.h"
+#include "files.h"
+#include "graded.h"
 #include "program.h"
 #include "submission.h"
+#include "tasks.h"
 
 namespace texmap {
 
@@ -30,9 +33,16 @@ std::vector<Mistake> loadMistakes(const Lab& lab) {
         try {
             t = toml::parse(readTextFile(path), path);
         } catch (const toml::parse_error& e) {
-            throw Error(where(path, int(e.source().begin.line), int(e.source().begin.column)) + std::string(e.description()));
+            throw Error(where(path, int(e.source().begin.line), int(e.source().begin.column)) +
+                        std::string(e.description()));
         }
-        Mistake m{fs::path(path).stem().string(), path, t["hint"].value_or(std::string()), {}};
+        Mistake m{fs::path(path).stem().string(),
+                  path,
+                  t["hint"].value_or(std::string()),
+                  t["task"].value_or(std::string()),
+                  {}};
+        if (!isTaskId(m.task))
+            throw Error(where(path) + "a known mistake needs task = \"L1.3\" (the task it belongs to)");
         while (!m.hint.empty() && std::isspace(static_cast<unsigned char>(m.hint.back()))) m.hint.pop_back();
         if (m.hint.empty()) throw Error(where(path) + "a known mistake needs a hint");
         const toml::array* changes = t["change"].as_array();
@@ -43,7 +53,8 @@ std::vector<Mistake> loadMistakes(const Lab& lab) {
                                  (*c)["replace"].value_or(std::string()), int(n.source().begin.line)};
             if (std::find(lab.studentFiles.begin(), lab.studentFiles.end(), change.file) == lab.studentFiles.end() ||
                 change.find.empty())
-                throw Error(where(path, change.line) + "each [[change]] needs a student file of " + lab.id + " and find text");
+                throw Error(where(path, change.line) + "each [[change]] needs a student file of " + lab.id +
+                            " and find text");
             m.changes.push_back(change);
         }
         out.push_back(m);
@@ -67,13 +78,16 @@ void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionD
     }
 }
 
-std::string mistakesHash(const Lab& lab) { return hashFiles(mistakeFiles(lab)); }
+std::string mistakesHash(const Lab& lab) {
+    return hashFiles(mistakeFiles(lab));
+}
 
-std::string signaturesPath(const std::string& lab) { return projectRoot() + "/autograder/golden/" + lab + "/mistakes.json"; }
+std::string signaturesPath(const std::string& lab) {
+    return projectRoot() + "/autograder/golden/" + lab + "/mistakes.json";
+}
 
 std::string mistakeImagePath(const std::string& lab, const std::string& mistake, const TestSpec& t) {
-    return projectRoot() + "/autograder/golden/" + lab + "/mistakes/" + mistake + "/" + t.name +
-           (t.step ? "@" + std::to_string(t.step) : "") + ".png";
+    return projectRoot() + "/autograder/golden/" + lab + "/mistakes/" + mistake + "/" + goldenFile(t);
 }
 
 }  // namespace texmap

@@ -2,6 +2,7 @@
 // lab's solution with one mistake students really make, written as the
 // change itself, and a hint a student can act on:
 //
+//   task = "L1.3"
 //   hint = """Texel centres sit at i + 0.5: ..."""
 //   [[change]]
 //   file = "filters.glsl"
@@ -29,6 +30,7 @@ struct MistakeChange {
 
 struct Mistake {
     std::string name, path, hint;
+    std::string task;  // the task whose function it changes, "L1.3"
     std::vector<MistakeChange> changes;
 };
 

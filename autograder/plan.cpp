@@ -6,11 +6,15 @@
 #include <filesystem>
 
 #include "error.h"
+#include "files.h"
 #include "program.h"
+#include "tasks.h"
 
 namespace texmap {
 
-std::string TestSpec::id() const { return kind + ":" + name + (step ? "@" + std::to_string(step) : ""); }
+std::string TestSpec::id() const {
+    return kind + ":" + name + (step ? "@" + std::to_string(step) : "");
+}
 
 double TestPlan::maxScore() const {
     double sum = 0;
@@ -58,15 +62,18 @@ TestPlan loadPlan(const std::string& path) {
             s.hardFail = (*t)["hardfail"].value_or(s.hardFail);
             s.tolerance = (*t)["tolerance"].value_or(0.0);
             s.hint = (*t)["hint"].value_or(std::string());
+            s.task = (*t)["task"].value_or(std::string());
+            if (!s.task.empty() && !isTaskId(s.task))
+                failAt(t->source(), "task must be a task id such as \"L1.3\", not \"" + s.task + "\"");
             const std::vector<std::string> visibilities = {"visible", "hidden", "after_due_date", "after_published"};
             if (std::find(visibilities.begin(), visibilities.end(), s.visibility) == visibilities.end())
                 failAt(t->source(), "visibility must be visible, hidden, after_due_date or after_published");
             if (!(s.points >= 0) || !(s.timeLimit > 0) || s.timeLimit > 120)
                 failAt(t->source(), "points must be >= 0 and time_limit between 0 and 120 seconds");
             for (auto&& [key, value] : *t) {
-                static const std::vector<std::string> known = {"scene", "name", "step", "points", "visibility",
-                                                                "time_limit", "fail", "failpercent", "hardfail",
-                                                                "tolerance", "hint"};
+                static const std::vector<std::string> known = {"scene",      "name",       "step", "points",
+                                                               "visibility", "time_limit", "fail", "failpercent",
+                                                               "hardfail",   "tolerance",  "hint", "task"};
                 if (std::find(known.begin(), known.end(), std::string(key.str())) == known.end())
                     failAt(key.source(), "unknown key '" + std::string(key.str()) + "'");
             }

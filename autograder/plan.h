@@ -22,7 +22,8 @@ struct TestSpec {
     double fail = 0.02, failPercent = 0.5, hardFail = 1.01;
     double tolerance = 0;  // function: allowed absolute error per component
     std::string hint;
-    int line = 0;  // in the plan file, for messages
+    std::string task;        // the task it checks, "L1.3" (tasks.h)
+    int line = 0;            // in the plan file, for messages
     std::string id() const;  // "image:plane" or "function:wrapIndex"
     bool isPublic() const { return visibility == "visible"; }
 };
@@ -33,7 +34,7 @@ struct TestPlan {
     double maxScore() const;
 };
 
-TestPlan loadPlan(const std::string& path);           // throws Error with file:line:column
+TestPlan loadPlan(const std::string& path);  // throws Error with file:line:column
 std::string planPath(const std::string& root, const std::string& lab);
 // Every plan under root/autograder/plans, in lab order.
 std::vector<TestPlan> loadPlans(const std::string& root);

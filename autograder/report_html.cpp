@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "files.h"
 #include "formats.h"
 
 namespace texmap {
@@ -10,11 +11,16 @@ namespace texmap {
 static std::string escape(const std::string& s) {
     std::string out;
     for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
     }
     return out;
 }
@@ -33,16 +39,18 @@ table { border-collapse: collapse; } td, th { padding: 2px 10px; text-align: lef
 .images img { width: 256px; image-rendering: pixelated; border: 1px solid #ccc; background: #888; }
 pre { white-space: pre-wrap; background: #f3f3f3; padding: .6em; }
 </style></head><body>
-<h1>Texmap Labs: )" + std::string(total) + R"(</h1>
-<p>Renderer: )" + escape(r.renderer) + R"(</p>
+<h1>Texmap Labs: )" + std::string(total) +
+                       R"(</h1>
+<p>Renderer: )" + escape(r.renderer) +
+                       R"(</p>
 <table><tr><th>lab</th><th>test</th><th>verdict</th><th>points</th></tr>
 )";
     for (const auto& t : r.tests) {
         char pts[64];
         std::snprintf(pts, sizeof pts, "%.2f / %.2f", t.score, t.maxScore);
-        html += "<tr><td>" + escape(t.lab) + "</td><td><a href=\"#" + escape(t.lab + "-" + t.id) + "\">" + escape(t.id) +
-                "</a></td><td class=\"" + (t.verdict == Verdict::Pass ? "pass" : "fail") + "\">" + verdictName(t.verdict) +
-                "</td><td>" + pts + "</td></tr>\n";
+        html += "<tr><td>" + escape(t.lab) + "</td><td><a href=\"#" + escape(t.lab + "-" + t.id) + "\">" +
+                escape(t.id) + "</a></td><td class=\"" + (t.verdict == Verdict::Pass ? "pass" : "fail") + "\">" +
+                verdictName(t.verdict) + "</td><td>" + pts + "</td></tr>\n";
     }
     html += "</table>\n";
     for (const auto& t : r.tests) {

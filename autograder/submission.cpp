@@ -15,25 +15,6 @@ namespace texmap {
 
 namespace fs = std::filesystem;
 
-std::string hashBytes(const std::string& bytes, const std::string& seed) {
-    unsigned long long h = 1469598103934665603ull;
-    for (const std::string* s : {&seed, &bytes})
-        for (unsigned char c : *s) h = (h ^ c) * 1099511628211ull;
-    char out[17];
-    std::snprintf(out, sizeof out, "%016llx", h);
-    return out;
-}
-
-std::string hashFiles(const std::vector<std::string>& paths) {
-    std::string all;
-    for (const auto& p : paths) {
-        std::ifstream in(p, std::ios::binary);
-        std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        all += p.substr(p.find_last_of('/') + 1) + '\0' + hashBytes(bytes) + '\0';
-    }
-    return hashBytes(all);
-}
-
 // Reads `path` if it is a regular file (not a link), small and text.
 // Returns false and sets `why` otherwise.
 static bool readStudentFile(const fs::path& root, const fs::path& path, std::string& bytes, std::string& why) {
@@ -51,7 +32,8 @@ static bool readStudentFile(const fs::path& root, const fs::path& path, std::str
     if (!S_ISREG(st.st_mode)) return why = "is not a regular file", false;
     if (size_t(st.st_size) > kMaxStudentFileBytes)
         return why = "is " + std::to_string(st.st_size) + " bytes, over the limit of " +
-                     std::to_string(kMaxStudentFileBytes), false;
+                     std::to_string(kMaxStudentFileBytes),
+               false;
     std::ifstream in(path, std::ios::binary);
     bytes.assign((std::istreambuf_iterator<char>(in)), {});
     if (bytes.find('\0') != std::string::npos) return why = "is binary, not GLSL text", false;
@@ -73,8 +55,8 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
         fs::create_directories(sub.staging + "/" + lab->id);
         for (const std::string& file : lab->studentFiles) {
             bool found = false;
-            for (const fs::path& candidate : {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file,
-                                             fs::path(dir) / file}) {
+            for (const fs::path& candidate :
+                 {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file, fs::path(dir) / file}) {
                 std::string bytes, why;
                 if (readStudentFile(dir, candidate, bytes, why)) {
                     std::ofstream(sub.staging + "/" + lab->id + "/" + file, std::ios::binary) << bytes;

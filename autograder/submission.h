@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "files.h"
 #include "lab.h"
 
 namespace texmap {
@@ -15,12 +16,12 @@ namespace texmap {
 constexpr size_t kMaxStudentFileBytes = 256 * 1024;
 
 struct Submission {
-    std::string source;   // the folder as given
-    std::string staging;  // private copy: staging/<lab>/<file>
+    std::string source;                                       // the folder as given
+    std::string staging;                                      // private copy: staging/<lab>/<file>
     std::map<std::string, std::vector<std::string>> missing;  // lab -> files not found or refused
-    std::vector<std::string> notes;    // why a file was refused, for the student
-    std::vector<std::string> ignored;  // other paths in the submission (relative)
-    std::string hash;  // of every accepted file's name and bytes
+    std::vector<std::string> notes;                           // why a file was refused, for the student
+    std::vector<std::string> ignored;                         // other paths in the submission (relative)
+    std::string hash;                                         // of every accepted file's name and bytes
 };
 
 // Looks for each lab's student files at DIR/<lab>/<file>, DIR/labs/<lab>/<file>
@@ -28,9 +29,5 @@ struct Submission {
 Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
                              const std::string& stagingRoot);
 void removeStaging(const Submission& submission);
-
-// FNV-1a, 64 bits, as 16 hex digits: a content key for caching, not security.
-std::string hashBytes(const std::string& bytes, const std::string& seed = "");
-std::string hashFiles(const std::vector<std::string>& paths);  // names and contents
 
 }  // namespace texmap

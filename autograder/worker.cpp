@@ -16,10 +16,13 @@
 
 #include "compare.h"
 #include "context.h"
+#include "files.h"
 #include "framebuffer.h"
 #include "functions.h"
+#include "graded.h"
 #include "grader.h"
 #include "mistakes.h"
+#include "probe.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -37,7 +40,7 @@ void send(int fd, const nlohmann::json& j) {
 }
 
 class Worker {
-public:
+  public:
     Worker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, int fd, const GradeOptions& options)
         : lab_(lab), plan_(plan), shaderDir_(shaderDir), fd_(fd), options_(options) {}
 
@@ -77,7 +80,7 @@ public:
         _exit(0);
     }
 
-private:
+  private:
     const Lab& lab_;
     const TestPlan& plan_;
     std::string shaderDir_;
@@ -103,29 +106,28 @@ private:
         return r;
     }
 
-    OIIO::ImageBuf render(Program& program, Scene scene, int step) {
-        scene.format = ColorFormat::RGBA32F;  // so NaN and Inf survive to be counted
-        return renderScene(scene, lab_, program, step);
-    }
-
     TestResult imageTest(const TestSpec& s) {
-        std::string scenePath = lab_.folder() + "/scenes/" + s.name + ".toml";
-        Scene scene = loadScene(scenePath);
-        int step = s.step ? s.step : (scene.step ? scene.step : lab_.lastStep());
-        std::string goldenPath = projectRoot() + "/autograder/golden/" + lab_.id + "/" + s.name +
-                                 (s.step ? "@" + std::to_string(s.step) : "") + ".png";
-        if (!fs::is_regular_file(goldenPath))
-            return result(s, Verdict::Crash, goldenPath + " is missing: the instructor must run `texmap goldens`");
-        OIIO::ImageBuf golden = loadImage(goldenPath);
-        OIIO::ImageBuf yours = render(program_, scene, step);
+        GradedRender g = gradedRender(lab_, s);
+        const int step = g.step;
+        if (!fs::is_regular_file(g.goldenPath))
+            return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
+        OIIO::ImageBuf golden = loadImage(g.goldenPath);
+        OIIO::ImageBuf yours = renderGraded(g, lab_, program_);
         ImageComparison c = compareImages(yours, golden, s.fail);
         bool ok = passes(c, s.failPercent, s.hardFail);
         TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");
-        r.metrics = {{"failed_percent", c.failedPercent()}, {"fail", s.fail},          {"allowed_percent", s.failPercent},
-                     {"max_error", c.maxNeighbourhoodError}, {"hard_fail", s.hardFail}, {"mean_error", c.meanError},
-                     {"psnr", c.psnr},                       {"non_finite", c.nonFinite}, {"step", step}};
+        r.metrics = {{"failed_percent", c.failedPercent()},
+                     {"fail", s.fail},
+                     {"allowed_percent", s.failPercent},
+                     {"max_error", c.maxNeighbourhoodError},
+                     {"hard_fail", s.hardFail},
+                     {"mean_error", c.meanError},
+                     {"psnr", c.psnr},
+                     {"non_finite", c.nonFinite},
+                     {"step", step}};
         if (!options_.reportDir.empty()) {
-            std::string base = options_.reportDir + "/" + lab_.id + "/" + s.name + (s.step ? "@" + std::to_string(s.step) : "");
+            std::string file = goldenFile(s);
+            std::string base = options_.reportDir + "/" + lab_.id + "/" + file.substr(0, file.size() - 4);
             saveImage(yours, base + "-yours.png");
             saveImage(golden, base + "-expected.png");
             saveImage(differenceImage(yours, golden, 8), base + "-difference.png");
@@ -133,15 +135,18 @@ private:
         std::string& out = r.output;
         out = "scene " + s.name + " (step " + std::to_string(step) + "): ";
         if (c.sizeMismatch) return out += "image size differs from the golden image", r;
-        out += format("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail, s.failPercent);
+        out += format("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail,
+                      s.failPercent);
         out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
-        if (c.nonFinite) out += format("; %ld pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite);
+        if (c.nonFinite)
+            out += format("; %ld pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite);
         if (ok) return r;
         float mine[4], want[4];
         yours.getpixel(c.worstX, c.worstY, mine);
         golden.getpixel(c.worstX, c.worstY, want);
         out += "\n  worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
-               format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " + format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
+               format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " +
+               format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
         if (placeholderShare(yours) > 0.2) {
             out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
         } else if (!s.hint.empty()) {
@@ -157,7 +162,8 @@ private:
 
     // The mistake whose recorded image yours matches, and matches better
     // than the golden; empty if none.
-    std::string matchImageMistake(const OIIO::ImageBuf& yours, const ImageComparison& againstGolden, const TestSpec& s) {
+    std::string matchImageMistake(const OIIO::ImageBuf& yours, const ImageComparison& againstGolden,
+                                  const TestSpec& s) {
         std::string best;
         double bestMean = againstGolden.meanError;
         for (auto& [name, sig] : signatures_.items()) {
@@ -174,51 +180,30 @@ private:
         if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
         std::vector<FunctionCase> cases = suite->cases();
         Program probe = compileProbe(lab_, *suite, shaderDir_);
-        std::vector<glm::vec4> outputs = runProbe(*suite, probe, cases);
+        std::vector<Outputs> outputs = runProbe(*suite, probe, cases);
         FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
         TestResult r = result(s, check.wrong ? Verdict::Fail : Verdict::Pass, "");
         // Partial credit by the share of cases right, to the hundredth of a point.
         r.score = std::floor(s.points * double(check.total - check.wrong) / double(check.total) * 100) / 100;
-        r.metrics = {{"cases", check.total}, {"wrong", check.wrong}, {"non_finite", check.nonFinite},
+        r.metrics = {{"cases", check.total},
+                     {"wrong", check.wrong},
+                     {"non_finite", check.nonFinite},
                      {"max_error", std::isfinite(check.maxError) ? check.maxError : -1.0}};
         r.output = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
                    " cases right";
         if (!check.wrong) return r;
-        int shown = 0;
-        for (size_t i = size_t(check.firstWrong); i < cases.size() && shown < 3; ++i) {
-            double worst = 0;
-            for (int k = 0; k < suite->components; ++k)
-                worst = std::max(worst, double(std::fabs(outputs[i][k] - cases[i].expected[k])));
-            if (worst <= s.tolerance + cases[i].tolerance) continue;
-            r.output += "\n  " + cases[i].call + " returned " + suite->show(glm::dvec4(outputs[i])) + ", expected " +
-                        suite->show(cases[i].expected);
-            shown++;
-        }
+        for (const std::string& line : wrongCaseLines(*suite, cases, outputs, check, 3)) r.output += "\n  " + line;
         if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
         if (!s.hint.empty()) r.output += "\n  hint: " + s.hint;
-        // A known mistake's signature: the cases it gets wrong and what it returns there.
+        // Every known mistake whose recorded outputs these are: two mistakes
+        // can give the same outputs (a transposed matrix and a missing shift
+        // move every point alike), and then both are named.
         for (auto& [name, sig] : signatures_.items()) {
-            const nlohmann::json* cases_ = sig.contains("functions") && sig["functions"].contains(s.name)
-                                               ? &sig["functions"][s.name] : nullptr;
-            if (!cases_ || cases_->empty()) continue;
-            bool same = true;
-            for (const auto& entry : *cases_) {
-                size_t i = entry[0].get<size_t>();
-                if (i >= outputs.size()) { same = false; break; }
-                for (int k = 0; k < suite->components && same; ++k) {
-                    // JSON has no infinity or NaN: nlohmann writes them as null.
-                    double want = entry[1][size_t(k)].is_number() ? entry[1][size_t(k)].get<double>() : NAN;
-                    double got = outputs[i][k];
-                    same = std::isfinite(want) ? std::fabs(got - want) <= s.tolerance + cases[i].tolerance + 1e-6
-                                               : !std::isfinite(got);
-                }
-                if (!same) break;
-            }
-            if (same) {
-                r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
-                r.metrics["mistake"] = name;
-                break;
-            }
+            if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
+            if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
+            r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
+            if (!r.metrics.contains("mistake")) r.metrics["mistake"] = name;
+            r.metrics["mistakes"].push_back(name);
         }
         return r;
     }

@@ -14,7 +14,9 @@ Buffer::~Buffer() {
     if (id_) glDeleteBuffers(1, &id_);
 }
 
-Buffer::Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+Buffer::Buffer(Buffer&& o) noexcept {
+    *this = std::move(o);
+}
 
 Buffer& Buffer::operator=(Buffer&& o) noexcept {
     if (this != &o) {
@@ -33,7 +35,9 @@ VertexArray::~VertexArray() {
     if (id_) glDeleteVertexArrays(1, &id_);
 }
 
-VertexArray::VertexArray(VertexArray&& o) noexcept { *this = std::move(o); }
+VertexArray::VertexArray(VertexArray&& o) noexcept {
+    *this = std::move(o);
+}
 
 VertexArray& VertexArray::operator=(VertexArray&& o) noexcept {
     if (this != &o) {
@@ -49,6 +53,8 @@ void VertexArray::attribute(GLuint location, const Buffer& b, int components) {
     glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
 }
 
-void VertexArray::indices(const Buffer& b) { glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.id()); }
+void VertexArray::indices(const Buffer& b) {
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.id());
+}
 
 }  // namespace texmap

@@ -10,13 +10,12 @@
 namespace texmap {
 
 class Buffer {
-public:
+  public:
     Buffer() = default;
     // glBufferData(target, bytes, data, GL_STATIC_DRAW); leaves it bound to target.
     Buffer(GLenum target, const void* data, size_t bytes);
     template <class T>
-    Buffer(GLenum target, const std::vector<T>& data)
-        : Buffer(target, data.data(), data.size() * sizeof(T)) {}
+    Buffer(GLenum target, const std::vector<T>& data) : Buffer(target, data.data(), data.size() * sizeof(T)) {}
     ~Buffer();
     Buffer(Buffer&& other) noexcept;
     Buffer& operator=(Buffer&& other) noexcept;
@@ -24,12 +23,12 @@ public:
     Buffer& operator=(const Buffer&) = delete;
     GLuint id() const { return id_; }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 
 class VertexArray {
-public:
+  public:
     VertexArray();  // glGenVertexArrays and glBindVertexArray
     ~VertexArray();
     VertexArray(VertexArray&& other) noexcept;
@@ -45,7 +44,7 @@ public:
     // With this VAO bound: the index buffer, remembered by the VAO.
     void indices(const Buffer& b);
 
-private:
+  private:
     GLuint id_ = 0;
 };
 

@@ -1,13 +1,14 @@
 #include "camera.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace texmap {
 
-glm::mat4 Camera::world2eye() const { return glm::lookAt(eye, target, up); }
+glm::mat4 Camera::world2eye() const {
+    return glm::lookAt(eye, target, up);
+}
 
 glm::mat4 Camera::eye2clip(float aspect) const {
     return glm::perspective(glm::radians(fovyDegrees), aspect, near, far);

@@ -16,13 +16,13 @@ struct Camera {
 // Turns the camera about its target; keeps the distance between 1% and 100x
 // of where it started, so scrolling can never put the eye on the target.
 class OrbitControl {
-public:
+  public:
     explicit OrbitControl(const Camera& start);
     void drag(float dxPixels, float dyPixels);
     void scroll(float steps);
     Camera camera() const;
 
-private:
+  private:
     Camera base_;
     float yaw_ = 0, pitch_ = 0, distance_ = 1, startDistance_ = 1;
 };

@@ -14,9 +14,12 @@ Backend parseBackend(const std::string& name) {
 
 const char* backendName(Backend backend) {
     switch (backend) {
-        case Backend::OSMesa: return "osmesa";
-        case Backend::EGL: return "egl";
-        default: return "auto";
+        case Backend::OSMesa:
+            return "osmesa";
+        case Backend::EGL:
+            return "egl";
+        default:
+            return "auto";
     }
 }
 

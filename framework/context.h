@@ -26,13 +26,13 @@ struct ContextInfo {
 };
 
 class HeadlessContext {
-public:
+  public:
     virtual ~HeadlessContext() = default;
     // Makes this context current on the calling thread (creation already does).
     virtual void makeCurrent() = 0;
     const ContextInfo& info() const { return info_; }
 
-protected:
+  protected:
     ContextInfo info_;
     void readInfo(const char* backend);  // fills info_ from the current context
 };

@@ -50,10 +50,9 @@ void openLibrary() {
     api.makeCurrent = reinterpret_cast<PFNEGLMAKECURRENTPROC>(sym("eglMakeCurrent"));
     api.queryString = reinterpret_cast<PFNEGLQUERYSTRINGPROC>(sym("eglQueryString"));
     // Extension entry points come from eglGetProcAddress, not dlsym.
-    api.getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        api.getProcAddress("eglGetPlatformDisplayEXT"));
-    api.queryDevices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(api.getProcAddress("eglQueryDevicesEXT"));
+    api.getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(api.getProcAddress("eglGetPlatformDisplayEXT"));
+    api.queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(api.getProcAddress("eglQueryDevicesEXT"));
     if (!api.getPlatformDisplay) throw Error("egl: no EGL_EXT_platform_base");
 }
 
@@ -69,8 +68,8 @@ EGLDisplay openDisplay(std::string& tried) {
         tried += std::string(" ") + what + " failed;";
         return EGL_NO_DISPLAY;
     };
-    EGLDisplay d = init(api.getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                               nullptr), "surfaceless");
+    EGLDisplay d =
+        init(api.getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), "surfaceless");
     if (d != EGL_NO_DISPLAY || !api.queryDevices) return d;
     EGLDeviceEXT devices[8];
     EGLint count = 0;
@@ -81,7 +80,7 @@ EGLDisplay openDisplay(std::string& tried) {
 }
 
 class EGLContextImpl final : public HeadlessContext {
-public:
+  public:
     EGLContextImpl() {
         openLibrary();
         std::string tried;
@@ -99,10 +98,9 @@ public:
             if (!api.chooseConfig(display_, configAttribs, &config, 1, &count) || count == 0)
                 fail("no EGL config for desktop OpenGL");
         }
-        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
-                                         EGL_CONTEXT_MINOR_VERSION, 3,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        const EGLint contextAttribs[] = {
+            EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
         context_ = api.createContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
         if (context_ == EGL_NO_CONTEXT) fail("could not create a GL 3.3 core context");
         makeCurrent();
@@ -117,7 +115,7 @@ public:
             fail("eglMakeCurrent without a surface");
     }
 
-private:
+  private:
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
 
@@ -136,6 +134,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<HeadlessContext> createEGLContext() { return std::make_unique<EGLContextImpl>(); }
+std::unique_ptr<HeadlessContext> createEGLContext() {
+    return std::make_unique<EGLContextImpl>();
+}
 
 }  // namespace texmap

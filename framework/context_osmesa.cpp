@@ -34,12 +34,10 @@ void openLibrary() {
         if (!p) throw Error(std::string("osmesa: libOSMesa lacks ") + name);
         return p;
     };
-    api.createContextAttribs =
-        reinterpret_cast<decltype(api.createContextAttribs)>(sym("OSMesaCreateContextAttribs"));
+    api.createContextAttribs = reinterpret_cast<decltype(api.createContextAttribs)>(sym("OSMesaCreateContextAttribs"));
     api.makeCurrent = reinterpret_cast<decltype(api.makeCurrent)>(sym("OSMesaMakeCurrent"));
     api.destroyContext = reinterpret_cast<decltype(api.destroyContext)>(sym("OSMesaDestroyContext"));
-    api.getProcAddress =
-        reinterpret_cast<decltype(api.getProcAddress)>(sym("OSMesaGetProcAddress"));
+    api.getProcAddress = reinterpret_cast<decltype(api.getProcAddress)>(sym("OSMesaGetProcAddress"));
 }
 
 GLADapiproc getProc(const char* name) {
@@ -47,13 +45,20 @@ GLADapiproc getProc(const char* name) {
 }
 
 class OSMesaContext final : public HeadlessContext {
-public:
+  public:
     OSMesaContext() {
         openLibrary();
-        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                               OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                               OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               24,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               3,
+                               0};
         context_ = api.createContextAttribs(attribs, nullptr);
         if (!context_) throw Error("osmesa: could not create a GL 3.3 core context");
         makeCurrent();
@@ -69,13 +74,15 @@ public:
             throw Error("osmesa: could not make the context current");
     }
 
-private:
+  private:
     ::OSMesaContext context_ = nullptr;
     unsigned char pixel_[4] = {};
 };
 
 }  // namespace
 
-std::unique_ptr<HeadlessContext> createOSMesaContext() { return std::make_unique<OSMesaContext>(); }
+std::unique_ptr<HeadlessContext> createOSMesaContext() {
+    return std::make_unique<OSMesaContext>();
+}
 
 }  // namespace texmap

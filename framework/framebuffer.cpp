@@ -47,7 +47,9 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, bool depth)
     TEXMAP_GL_CHECK();
 }
 
-Framebuffer::~Framebuffer() { release(); }
+Framebuffer::~Framebuffer() {
+    release();
+}
 
 void Framebuffer::release() {
     if (depth_) glDeleteRenderbuffers(1, &depth_);
@@ -56,7 +58,9 @@ void Framebuffer::release() {
     fbo_ = color_ = depth_ = 0;
 }
 
-Framebuffer::Framebuffer(Framebuffer&& o) noexcept { *this = std::move(o); }
+Framebuffer::Framebuffer(Framebuffer&& o) noexcept {
+    *this = std::move(o);
+}
 
 Framebuffer& Framebuffer::operator=(Framebuffer&& o) noexcept {
     if (this != &o) {
@@ -97,6 +101,8 @@ void Framebuffer::blitTo(GLuint target) const {
     glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
-OIIO::ImageBuf readPixels(int width, int height) { return readBound(width, height, false); }
+OIIO::ImageBuf readPixels(int width, int height) {
+    return readBound(width, height, false);
+}
 
 }  // namespace texmap

@@ -10,7 +10,7 @@ namespace texmap {
 enum class ColorFormat { RGBA8, RGBA32F };
 
 class Framebuffer {
-public:
+  public:
     // Leaves the new framebuffer bound (and the viewport set); the active
     // texture unit keeps the texture it had.
     Framebuffer(int width, int height, ColorFormat format, bool depth);
@@ -37,7 +37,7 @@ public:
     ColorFormat format() const { return format_; }
     bool hasDepth() const { return depth_ != 0; }
 
-private:
+  private:
     GLuint fbo_ = 0, color_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;
     ColorFormat format_ = ColorFormat::RGBA8;

@@ -8,12 +8,11 @@ namespace texmap {
 
 void loadGl(GetProcAddress getProc, const char* backend) {
     int version = gladLoadGL(getProc);
-    if (version == 0)
-        throw Error(std::string(backend) + ": could not load OpenGL entry points");
+    if (version == 0) throw Error(std::string(backend) + ": could not load OpenGL entry points");
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major * 10 + minor < 33)
-        throw Error(std::string(backend) + ": OpenGL " + std::to_string(major) + "." +
-                    std::to_string(minor) + " found, 3.3 core needed");
+        throw Error(std::string(backend) + ": OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+                    " found, 3.3 core needed");
 #ifndef NDEBUG
     installGlDebugOutput();
 #endif
@@ -21,12 +20,18 @@ void loadGl(GetProcAddress getProc, const char* backend) {
 
 const char* glErrorName(GLenum error) {
     switch (error) {
-        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-        default: return "unknown GL error";
+        case GL_INVALID_ENUM:
+            return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE:
+            return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION:
+            return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY:
+            return "GL_OUT_OF_MEMORY";
+        default:
+            return "unknown GL error";
     }
 }
 
@@ -38,12 +43,11 @@ int checkGlErrors(const char* file, int line) {
     return count;
 }
 
-static void GLAPIENTRY onGlMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
-                                   const GLchar* message, const void*) {
+static void GLAPIENTRY onGlMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message,
+                                   const void*) {
     // Notifications (buffer placement hints and the like) are noise for a student.
     if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
-    std::fprintf(stderr, "GL %s: %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning",
-                 message);
+    std::fprintf(stderr, "GL %s: %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning", message);
 }
 
 void installGlDebugOutput() {

@@ -18,8 +18,7 @@ OIIO::ImageBuf loadImage(const std::string& path) {
     // is reported here and not as garbage pixels later.
     if (!image.read(0, 0, true) || image.has_error())
         throw Error(where(path) + "cannot read image: " + image.geterror());
-    if (image.spec().width <= 0 || image.spec().height <= 0)
-        throw Error(where(path) + "image has no pixels");
+    if (image.spec().width <= 0 || image.spec().height <= 0) throw Error(where(path) + "image has no pixels");
     return image;
 }
 
@@ -31,8 +30,7 @@ void saveImage(const OIIO::ImageBuf& image, const std::string& path) {
     // Same folder and same extension, so the rename is atomic and OIIO picks
     // the format from the name.
     fs::path temp = target.parent_path() /
-                    ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
-                     target.extension().string());
+                    ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) + target.extension().string());
     if (!image.write(temp.string())) {
         fs::remove(temp, ec);
         throw Error(where(path) + "cannot write image: " + image.geterror());

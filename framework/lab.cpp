@@ -20,14 +20,15 @@ bool registerLab(Lab lab) {
     return true;
 }
 
-const std::vector<Lab>& allLabs() { return registry(); }
+const std::vector<Lab>& allLabs() {
+    return registry();
+}
 
 const Lab& findLab(const std::string& id) {
     std::string known;
     for (const Lab& lab : registry()) {
         std::string number = lab.id.substr(0, 2), name = lab.id.substr(3);
-        if (id == lab.id || id == number || id == name || id == std::to_string(std::atoi(number.c_str())))
-            return lab;
+        if (id == lab.id || id == number || id == name || id == std::to_string(std::atoi(number.c_str()))) return lab;
         known += " " + lab.id;
     }
     throw Error("no lab '" + id + "' (labs:" + known + ")");
@@ -50,7 +51,23 @@ std::string projectRoot() {
     return root && *root ? root : TEXMAP_SOURCE_DIR;
 }
 
-std::string Lab::folder() const { return projectRoot() + "/labs/" + id; }
+std::string Lab::folder() const {
+    return projectRoot() + "/labs/" + id;
+}
+
+std::string Lab::scenePath(const std::string& name) const {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(name, ec)) return name;
+    return folder() + "/scenes/" + name + (name.size() > 5 && name.substr(name.size() - 5) == ".toml" ? "" : ".toml");
+}
+
+int Lab::stepFor(const Scene& scene, int wanted) const {
+    int step = wanted > 0 ? wanted : scene.step ? scene.step : lastStep();
+    if (step < 1 || step > lastStep())
+        throw Error(where(scene.path) + "step " + std::to_string(step) + " out of range: lab " + id +
+                    " has steps 1 to " + std::to_string(lastStep()));
+    return step;
+}
 
 ProgramFiles Lab::programFiles(const std::string& dir) const {
     ProgramFiles files;

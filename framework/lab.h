@@ -37,8 +37,8 @@ struct DrawState {
 };
 
 struct Lab {
-    std::string id;     // folder name, "01-filters"
-    std::string title;  // "Filters and wrapping"
+    std::string id;                         // folder name, "01-filters"
+    std::string title;                      // "Filters and wrapping"
     std::vector<std::string> libraryFiles;  // the lab's own helpers, before the student files
     std::vector<std::string> studentFiles;  // fragment-stage files, in order
     std::vector<LabStep> steps;             // step N is steps[N-1]
@@ -47,6 +47,12 @@ struct Lab {
     std::function<void(Program&, const DrawState&)> setUniforms;
 
     std::string folder() const;  // <root>/labs/<id>
+    // <folder>/scenes/<name>.toml; a path to an existing file is returned as it is.
+    std::string scenePath(const std::string& name) const;
+    // The one rule for the step a scene renders at: `wanted` when it is > 0,
+    // else the scene's own `step`, else the last. Throws Error naming the
+    // scene when that step is not one of the lab's.
+    int stepFor(const Scene& scene, int wanted = 0) const;
     // The lab's program with the student files from `shaderDir`.
     ProgramFiles programFiles(const std::string& shaderDir) const;
     int lastStep() const { return int(steps.size()); }

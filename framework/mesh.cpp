@@ -46,8 +46,7 @@ MeshData makeSphere(int slices, int stacks) {
 }
 
 // Appends a flat polygon (convex, counter-clockwise seen from outside).
-static void addFacet(MeshData& m, const std::vector<glm::vec3>& corners,
-                     const std::vector<glm::vec2>& uvs) {
+static void addFacet(MeshData& m, const std::vector<glm::vec3>& corners, const std::vector<glm::vec2>& uvs) {
     glm::vec3 n = glm::normalize(glm::cross(corners[1] - corners[0], corners[2] - corners[0]));
     // Every shape here is convex around the origin: outward means away from it.
     if (glm::dot(n, corners[0]) < 0) n = -n;
@@ -63,10 +62,10 @@ static void addFacet(MeshData& m, const std::vector<glm::vec3>& corners,
 MeshData makeCube() {
     MeshData m;
     const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // same orientation as the square
-    const glm::vec3 axes[6][3] = {  // normal, right, up
-        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
-        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
+    const glm::vec3 axes[6][3] = {                             // normal, right, up
+                                  {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+                                  {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                  {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
     for (const auto& f : axes) {
         glm::vec3 n = f[0] * 0.5f, r = f[1] * 0.5f, u = f[2] * 0.5f;
         addFacet(m, {n - r - u, n + r - u, n + r + u, n - r + u}, {uv[0], uv[1], uv[2], uv[3]});
@@ -92,8 +91,8 @@ MeshData makeDiamond(int sides) {
         glm::vec3 t0 = ring(table, girdle + crown, k), t1 = ring(table, girdle + crown, k + 1);
         glm::vec3 g0 = ring(1, girdle, k), g1 = ring(1, girdle, k + 1);
         glm::vec3 b0 = ring(1, 0, k), b1 = ring(1, 0, k + 1);
-        addFacet(m, {g0, g1, t1, t0}, {});                  // crown
-        addFacet(m, {b0, b1, g1, g0}, {});                  // girdle band
+        addFacet(m, {g0, g1, t1, t0}, {});                      // crown
+        addFacet(m, {b0, b1, g1, g0}, {});                      // girdle band
         addFacet(m, {b1, b0, glm::vec3(0, -pavilion, 0)}, {});  // pavilion to the culet
     }
     return m;

@@ -3,7 +3,6 @@
 // the names every lab shader uses.
 #pragma once
 #include <glm/glm.hpp>
-
 #include <string>
 #include <vector>
 
@@ -35,13 +34,13 @@ MeshData makeMesh(const std::string& name);
 bool isMeshName(const std::string& name);
 
 class Mesh {
-public:
+  public:
     explicit Mesh(const MeshData& data);
     // Binds the VAO and draws every triangle.
     void draw() const;
     GLsizei indexCount() const { return count_; }
 
-private:
+  private:
     VertexArray vao_;
     Buffer positions_, normals_, texCoords_, indices_;
     GLsizei count_ = 0;

@@ -25,8 +25,7 @@ static bool inLetterF(int x, int y, int c) {
     auto box = [&](float x0, float y0, float x1, float y1) {
         return x >= x0 * c && x < x1 * c && y >= y0 * c && y < y1 * c;
     };
-    return box(0.3f, 0.2f, 0.42f, 0.8f) || box(0.3f, 0.2f, 0.75f, 0.32f) ||
-           box(0.3f, 0.45f, 0.62f, 0.57f);
+    return box(0.3f, 0.2f, 0.42f, 0.8f) || box(0.3f, 0.2f, 0.75f, 0.32f) || box(0.3f, 0.45f, 0.62f, 0.57f);
 }
 
 OIIO::ImageBuf makeUvGrid(int width, int height, int cells) {

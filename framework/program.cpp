@@ -1,28 +1,19 @@
 #include "program.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <cstdio>
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
 #include <regex>
 #include <sstream>
 #include <utility>
 
+#include "files.h"
+
 namespace texmap {
 
 static bool warnings = true;
-void Program::setWarnings(bool on) { warnings = on; }
-
-std::string readTextFile(const std::string& path, size_t maxBytes) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw Error(where(path) + "no such file");
-    if (std::filesystem::file_size(path, ec) > maxBytes)
-        throw Error(where(path) + "file is larger than " + std::to_string(maxBytes) + " bytes");
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in) throw Error(where(path) + "cannot read file");
-    return text.str();
+void Program::setWarnings(bool on) {
+    warnings = on;
 }
 
 // Large enough for any shader a student writes; small enough that
@@ -51,8 +42,7 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
         else if (std::regex_match(line, m, nvidia))
             out += place(m[1], m[2]) + ": " + m[3].str();
         else if (std::regex_match(line, m, generic))
-            out += place(m[2], m[3]) + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") +
-                   m[4].str();
+            out += place(m[2], m[3]) + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") + m[4].str();
         else
             out += line;
         out += "\n";
@@ -71,8 +61,8 @@ static std::string infoLog(GLuint object, bool isProgram) {
     return log;
 }
 
-static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files,
-                           const std::string& defines, std::string& errors) {
+static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files, const std::string& defines,
+                           std::string& errors) {
     std::vector<std::string> parts{"#version 330 core\n" + defines};
     std::vector<std::string> paths;
     for (size_t i = 0; i < files.size(); ++i) {
@@ -100,8 +90,8 @@ static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files,
     return shader;
 }
 
-Program compileProgram(const std::vector<ShaderFile>& vertex,
-                       const std::vector<ShaderFile>& fragment, const std::string& defines) {
+Program compileProgram(const std::vector<ShaderFile>& vertex, const std::vector<ShaderFile>& fragment,
+                       const std::string& defines) {
     std::string errors;
     GLuint vs = compileStage(GL_VERTEX_SHADER, vertex, defines, errors);
     GLuint fs = compileStage(GL_FRAGMENT_SHADER, fragment, defines, errors);
@@ -148,7 +138,9 @@ Program::~Program() {
     if (id_) glDeleteProgram(id_);
 }
 
-Program::Program(Program&& o) noexcept { *this = std::move(o); }
+Program::Program(Program&& o) noexcept {
+    *this = std::move(o);
+}
 
 Program& Program::operator=(Program&& o) noexcept {
     if (this != &o) {
@@ -164,19 +156,33 @@ GLint Program::uniform(const char* name, bool warn) {
     if (it == locations_.end()) it = locations_.emplace(name, Location{glGetUniformLocation(id_, name), false}).first;
     Location& l = it->second;
     if (l.location < 0 && warn && warnings && !l.warned) {
-        std::fprintf(stderr, "warning: uniform '%s' is not active in the program (misspelt, or "
-                     "unused so the compiler removed it)\n", name);
+        std::fprintf(stderr,
+                     "warning: uniform '%s' is not active in the program (misspelt, or "
+                     "unused so the compiler removed it)\n",
+                     name);
         l.warned = true;
     }
     return l.location;
 }
 
-void Program::set(const char* n, int v) { glUniform1i(uniform(n), v); }
-void Program::set(const char* n, float v) { glUniform1f(uniform(n), v); }
-void Program::set(const char* n, const glm::vec2& v) { glUniform2fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec3& v) { glUniform3fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec4& v) { glUniform4fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::ivec2& v) { glUniform2iv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, int v) {
+    glUniform1i(uniform(n), v);
+}
+void Program::set(const char* n, float v) {
+    glUniform1f(uniform(n), v);
+}
+void Program::set(const char* n, const glm::vec2& v) {
+    glUniform2fv(uniform(n), 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec3& v) {
+    glUniform3fv(uniform(n), 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec4& v) {
+    glUniform4fv(uniform(n), 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::ivec2& v) {
+    glUniform2iv(uniform(n), 1, glm::value_ptr(v));
+}
 void Program::set(const char* n, const glm::mat3& m) {
     glUniformMatrix3fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
 }

@@ -8,9 +8,8 @@
 // What this does not do: bind anything behind your back. use() is
 // glUseProgram; the uniform setters need the program in use, as glUniform does.
 #pragma once
-#include <glm/glm.hpp>
-
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -32,12 +31,12 @@ struct ProgramFiles {
 
 // Thrown for compile and link errors; what() is the mapped log.
 class ShaderError : public Error {
-public:
+  public:
     using Error::Error;
 };
 
 class Program {
-public:
+  public:
     Program() = default;
     ~Program();
     Program(Program&& other) noexcept;
@@ -70,9 +69,8 @@ public:
 
     static void setWarnings(bool on);  // off in the grader, where stubs leave uniforms unused
 
-private:
-    friend Program compileProgram(const std::vector<ShaderFile>&, const std::vector<ShaderFile>&,
-                                  const std::string&);
+  private:
+    friend Program compileProgram(const std::vector<ShaderFile>&, const std::vector<ShaderFile>&, const std::string&);
     GLuint id_ = 0;
     struct Location {
         GLint location;
@@ -94,7 +92,7 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
 // A failed build keeps the last good program running and keeps the message
 // in error() until a build succeeds.
 class ReloadingProgram {
-public:
+  public:
     explicit ReloadingProgram(ProgramFiles files);
     // True when a new program was built this call.
     bool poll();
@@ -103,14 +101,12 @@ public:
     const ProgramFiles& files() const { return files_; }
     void setDefines(const std::string& defines);  // forces a rebuild on the next poll
 
-private:
+  private:
     ProgramFiles files_;
     Program program_;
     std::string error_;
     std::vector<std::filesystem::file_time_type> stamps_;
     bool dirty_ = true;
 };
-
-std::string readTextFile(const std::string& path, size_t maxBytes = 1 << 20);
 
 }  // namespace texmap

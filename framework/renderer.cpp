@@ -1,8 +1,7 @@
 #include "renderer.h"
 
-#include <glm/gtc/matrix_inverse.hpp>
-
 #include <algorithm>
+#include <glm/gtc/matrix_inverse.hpp>
 
 #include "error.h"
 #include "framebuffer.h"
@@ -38,7 +37,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
     for (const PictureDesc& p : scene.pictures) useTexture(p.texture);
     for (const LabParam& p : lab.params) params_[p.name] = p.value;
     for (const auto& [name, param] : scene.params) {
-        auto known = std::find_if(lab.params.begin(), lab.params.end(), [&](const LabParam& p) { return p.name == name; });
+        auto known =
+            std::find_if(lab.params.begin(), lab.params.end(), [&](const LabParam& p) { return p.name == name; });
         std::string where_ = where(scene.path, param.pos.line, param.pos.column);
         if (known == lab.params.end()) {
             std::string names;
@@ -116,8 +116,7 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
     TEXMAP_GL_CHECK();
 }
 
-OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step,
-                           RenderStats* stats) {
+OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step, RenderStats* stats) {
     SceneRenderer renderer(scene, lab);
     Framebuffer target(scene.width, scene.height, scene.format, scene.depth);
     target.bind();

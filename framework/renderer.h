@@ -31,7 +31,7 @@ struct RenderStats {
 };
 
 class SceneRenderer {
-public:
+  public:
     // Needs a current GL context. Loads the scene's images (Error naming the
     // scene line of a texture whose file is bad).
     SceneRenderer(const Scene& scene, const Lab& lab);
@@ -44,7 +44,7 @@ public:
     const RenderStats& stats() const { return stats_; }
     const Scene& scene() const { return scene_; }
 
-private:
+  private:
     struct TextureSlot {
         Texture texture;
         Sampler sampler;

@@ -3,9 +3,9 @@
 #include "gl.h"  // before GLFW and ImGui's GLFW backend
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +58,7 @@ struct Runner {
     std::unique_ptr<Framebuffer> image, referenceImage;
     std::unique_ptr<ReloadingProgram> program, reference;
     std::unique_ptr<Texture> golden;  // where no solution is at hand
+    std::string goldenShown;          // "scene@step" of `golden`
     Program present;
     std::unique_ptr<Mesh> square;
     std::unique_ptr<OrbitControl> orbit;
@@ -73,9 +74,8 @@ struct Runner {
         scenes = sceneFiles(lab);
         if (scenes.empty()) throw Error(lab.folder() + "/scenes: the lab has no scenes");
         if (!o.scene.empty()) {
-            auto it = std::find_if(scenes.begin(), scenes.end(), [&](const std::string& s) {
-                return s == o.scene || fs::path(s).stem() == o.scene;
-            });
+            auto it = std::find_if(scenes.begin(), scenes.end(),
+                                   [&](const std::string& s) { return s == o.scene || fs::path(s).stem() == o.scene; });
             if (it == scenes.end()) throw Error(where(o.scene) + "no such scene in " + lab.folder() + "/scenes");
             sceneIndex = size_t(it - scenes.begin());
         }
@@ -99,16 +99,23 @@ struct Runner {
         referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
         orbit = std::make_unique<OrbitControl>(scene->camera);
         moved = false;
-        step = wantedStep > 0 ? wantedStep : (scene->step ? scene->step : lab.lastStep());
-        step = std::clamp(step, 1, lab.lastStep());
+        step = lab.stepFor(*scene, std::clamp(wantedStep, 0, lab.lastStep()));
+        goldenShown.clear();
+    }
+
+    // The golden image of this scene at this step, where there is one and no
+    // solution to compare with: loaded when the scene or the step changes.
+    void updateGolden() {
+        if (reference || !options.goldenFor) return;
+        std::string key = stem() + "@" + std::to_string(step);
+        if (key == goldenShown) return;
+        goldenShown = key;
         golden.reset();
-        std::string goldenPath = projectRoot() + "/autograder/golden/" + lab.id + "/" +
-                                 fs::path(scenes[sceneIndex]).stem().string() + ".png";
-        if (!reference && fs::is_regular_file(goldenPath)) {
-            Sampler nearest;
-            nearest.minFilter = nearest.magFilter = GL_NEAREST;
-            golden = std::make_unique<Texture>(createTexture(loadImage(goldenPath), ImageRows::FlipToGL, nearest));
-        }
+        std::string path = options.goldenFor(stem(), step);
+        if (path.empty() || !fs::is_regular_file(path)) return;
+        Sampler nearest;
+        nearest.minFilter = nearest.magFilter = GL_NEAREST;
+        golden = std::make_unique<Texture>(createTexture(loadImage(path), ImageRows::FlipToGL, nearest));
     }
 
     void installInput() {
@@ -142,8 +149,8 @@ struct Runner {
     std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
     void screenshot() {
-        std::string path = options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" +
-                           std::to_string(step) + ".png";
+        std::string path =
+            options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" + std::to_string(step) + ".png";
         saveImage(image->read(), path);
         std::printf("screenshot: %s\n", path.c_str());
         std::fflush(stdout);
@@ -171,7 +178,8 @@ struct Runner {
                 }
             ImGui::EndCombo();
         }
-        for (const LabParam& p : lab.params) ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
+        for (const LabParam& p : lab.params)
+            ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
         for (const TextureDesc& t : scene->textures) drawSamplerMenu(t.name);
         ImGui::Separator();
         const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
@@ -196,8 +204,10 @@ struct Runner {
                 if (ImGui::Selectable(nameOf(c), c == value)) value = c;
             ImGui::EndCombo();
         };
-        combo("min filter", s.minFilter, {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
-                                          GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR}, filterName);
+        combo("min filter", s.minFilter,
+              {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
+               GL_LINEAR_MIPMAP_LINEAR},
+              filterName);
         combo("mag filter", s.magFilter, {GL_NEAREST, GL_LINEAR}, filterName);
         std::initializer_list<GLenum> wraps = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
         combo("wrap s", s.wrapS, wraps, wrapName);
@@ -245,6 +255,7 @@ struct Runner {
                 if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
             }
             if (reference) reference->poll();
+            updateGolden();
             if (program->program()) renderScene(*program, *image);
             if (reference && reference->program()) renderScene(*reference, *referenceImage);
             if (screenshotPending) screenshot(), screenshotPending = false;

@@ -10,6 +10,7 @@
 // S screenshot (PNG of the scene image); R reset camera; H hide the panel;
 // Esc quit. Saving a student file recompiles at once.
 #pragma once
+#include <functional>
 #include <string>
 
 namespace texmap {
@@ -22,6 +23,9 @@ struct RunOptions {
     int step = 0;  // 0: the scene's step, else the lab's last
     std::string screenshotDir = ".";
     bool lecture = false;  // `texmap demo`: large step titles, solution by default
+    // The golden image for a scene (by name) at a step, "" if none: the
+    // application asks the grader, which owns them.
+    std::function<std::string(const std::string& scene, int step)> goldenFor;
 };
 
 int runLab(const RunOptions& options);

@@ -1,13 +1,14 @@
 #include "scene.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <toml++/toml.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
 #include "error.h"
+#include "files.h"
 #include "mesh.h"
 #include "program.h"
 
@@ -17,13 +18,12 @@ namespace {
 // Reads one TOML table, remembering which keys were asked for, so finish()
 // can reject the rest (a misspelt key must not be silently ignored).
 class Reader {
-public:
+  public:
     Reader(const toml::table& table, const std::string& path, std::string context)
         : table_(table), path_(path), context_(std::move(context)) {}
 
     [[noreturn]] void fail(const toml::node& node, const std::string& message) const {
-        throw Error(where(path_, int(node.source().begin.line), int(node.source().begin.column)) +
-                    message);
+        throw Error(where(path_, int(node.source().begin.line), int(node.source().begin.column)) + message);
     }
     [[noreturn]] void failHere(const std::string& message) const { fail(table_, message); }
     const toml::node* node(const char* key) {
@@ -83,7 +83,7 @@ public:
                             "unknown key '" + context_ + std::string(key.str()) + "'");
     }
 
-private:
+  private:
     const toml::table& table_;
     const std::string& path_;
     std::string context_;
@@ -134,9 +134,9 @@ GLenum parseFilter(const std::string& n, bool minFilter) {
         if (n == "nearest_mipmap_linear") return GL_NEAREST_MIPMAP_LINEAR;
         if (n == "linear_mipmap_linear") return GL_LINEAR_MIPMAP_LINEAR;
     }
-    throw Error(std::string("unknown ") + (minFilter ? "min" : "mag") + " filter '" + n + "'" +
-                (minFilter ? " (nearest, linear, or {nearest,linear}_mipmap_{nearest,linear})"
-                           : " (nearest or linear)"));
+    throw Error(
+        std::string("unknown ") + (minFilter ? "min" : "mag") + " filter '" + n + "'" +
+        (minFilter ? " (nearest, linear, or {nearest,linear}_mipmap_{nearest,linear})" : " (nearest or linear)"));
 }
 
 GLenum parseWrap(const std::string& n) {
@@ -149,21 +149,31 @@ GLenum parseWrap(const std::string& n) {
 
 const char* filterName(GLenum f) {
     switch (f) {
-        case GL_NEAREST: return "nearest";
-        case GL_LINEAR: return "linear";
-        case GL_NEAREST_MIPMAP_NEAREST: return "nearest_mipmap_nearest";
-        case GL_LINEAR_MIPMAP_NEAREST: return "linear_mipmap_nearest";
-        case GL_NEAREST_MIPMAP_LINEAR: return "nearest_mipmap_linear";
-        default: return "linear_mipmap_linear";
+        case GL_NEAREST:
+            return "nearest";
+        case GL_LINEAR:
+            return "linear";
+        case GL_NEAREST_MIPMAP_NEAREST:
+            return "nearest_mipmap_nearest";
+        case GL_LINEAR_MIPMAP_NEAREST:
+            return "linear_mipmap_nearest";
+        case GL_NEAREST_MIPMAP_LINEAR:
+            return "nearest_mipmap_linear";
+        default:
+            return "linear_mipmap_linear";
     }
 }
 
 const char* wrapName(GLenum w) {
     switch (w) {
-        case GL_MIRRORED_REPEAT: return "mirrored_repeat";
-        case GL_CLAMP_TO_EDGE: return "clamp_to_edge";
-        case GL_CLAMP_TO_BORDER: return "clamp_to_border";
-        default: return "repeat";
+        case GL_MIRRORED_REPEAT:
+            return "mirrored_repeat";
+        case GL_CLAMP_TO_EDGE:
+            return "clamp_to_edge";
+        case GL_CLAMP_TO_BORDER:
+            return "clamp_to_border";
+        default:
+            return "repeat";
     }
 }
 
@@ -175,7 +185,9 @@ glm::mat4 PictureDesc::picture2world() const {
     return T * R * S;
 }
 
-glm::mat4 PictureDesc::world2picture() const { return glm::inverse(picture2world()); }
+glm::mat4 PictureDesc::world2picture() const {
+    return glm::inverse(picture2world());
+}
 
 const TextureDesc* Scene::texture(const std::string& name) const {
     for (const auto& t : textures)
@@ -237,8 +249,8 @@ Scene parseScene(const std::string& text, const std::string& path) {
         if (!file.empty()) d.file = (folder / file).lexically_normal().string();
         if (!d.procedural.empty() && d.procedural != "checker" && d.procedural != "uvgrid" &&
             d.procedural != "texelcode")
-            r.fail(*r.node("procedural"), "unknown procedural texture '" + d.procedural +
-                                              "' (checker, uvgrid or texelcode)");
+            r.fail(*r.node("procedural"),
+                   "unknown procedural texture '" + d.procedural + "' (checker, uvgrid or texelcode)");
         glm::vec2 size = r.vec<2>("size", glm::vec2(64));
         if (size.x < 1 || size.y < 1 || size.x > 4096 || size.y > 4096 || size != glm::floor(size))
             r.fail(*r.node("size"), "texture.size must be two whole numbers from 1 to 4096");
@@ -256,8 +268,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
             }
         };
         Sampler& s = d.sampler;
-        s.minFilter = glEnum("min_filter", [](const std::string& v) { return parseFilter(v, true); }, s.minFilter);
-        s.magFilter = glEnum("mag_filter", [](const std::string& v) { return parseFilter(v, false); }, s.magFilter);
+        s.minFilter = glEnum(
+            "min_filter", [](const std::string& v) { return parseFilter(v, true); }, s.minFilter);
+        s.magFilter = glEnum(
+            "mag_filter", [](const std::string& v) { return parseFilter(v, false); }, s.magFilter);
         s.wrapS = glEnum("wrap_s", parseWrap, s.wrapS);
         s.wrapT = glEnum("wrap_t", parseWrap, s.wrapT);
         s.border = r.vec<4>("border", s.border);
@@ -282,7 +296,8 @@ Scene parseScene(const std::string& text, const std::string& path) {
             for (const toml::node& e : *a) {
                 std::optional<std::string> name = e.value<std::string>();
                 if (!name || !scene.texture(*name))
-                    r.fail(e, (name ? "object.textures: no [[texture]] named '" + *name + "'" : std::string("object.textures must hold texture names")));
+                    r.fail(e, (name ? "object.textures: no [[texture]] named '" + *name + "'"
+                                    : std::string("object.textures must hold texture names")));
                 o.textures.push_back(*name);
             }
         }
@@ -321,7 +336,8 @@ Scene parseScene(const std::string& text, const std::string& path) {
             std::optional<double> v = value.value<double>();
             if (!v || value.is_boolean() || !std::isfinite(*v))
                 Reader(*t, path, "").fail(value, "params." + std::string(key.str()) + " must be a finite number");
-            scene.params[std::string(key.str())] = {*v, {int(value.source().begin.line), int(value.source().begin.column)}};
+            scene.params[std::string(key.str())] = {*v,
+                                                    {int(value.source().begin.line), int(value.source().begin.column)}};
         }
         top.node("params");
     }
@@ -330,6 +346,8 @@ Scene parseScene(const std::string& text, const std::string& path) {
     return scene;
 }
 
-Scene loadScene(const std::string& path) { return parseScene(readTextFile(path, 1 << 20), path); }
+Scene loadScene(const std::string& path) {
+    return parseScene(readTextFile(path, 1 << 20), path);
+}
 
 }  // namespace texmap

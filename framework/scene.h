@@ -6,7 +6,6 @@
 // no GL object; the renderer creates only what the scene names.
 #pragma once
 #include <glm/glm.hpp>
-
 #include <map>
 #include <optional>
 #include <string>
@@ -23,9 +22,9 @@ struct SourcePos {
 };
 
 struct TextureDesc {
-    std::string name;        // the sampler uniform it binds to
-    std::string file;        // resolved against the scene's folder; empty for procedural
-    std::string procedural;  // "checker", "uvgrid", "texelcode" or empty
+    std::string name;                        // the sampler uniform it binds to
+    std::string file;                        // resolved against the scene's folder; empty for procedural
+    std::string procedural;                  // "checker", "uvgrid", "texelcode" or empty
     int width = 64, height = 64, cells = 8;  // procedural size and checker cells
     ImageRows rows = ImageRows::AsStored;
     Sampler sampler;
@@ -60,7 +59,7 @@ struct Param {
 
 struct Scene {
     std::string path;
-    std::string lab;   // the lab this scene belongs to, e.g. "01-filters" (may be empty)
+    std::string lab;  // the lab this scene belongs to, e.g. "01-filters" (may be empty)
     int width = 256, height = 256;
     ColorFormat format = ColorFormat::RGBA8;
     bool depth = false;  // derived: true when any object is not the flat square

@@ -12,8 +12,8 @@
 namespace texmap {
 
 bool usesMipmaps(GLenum f) {
-    return f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST ||
-           f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
+    return f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_NEAREST_MIPMAP_LINEAR ||
+           f == GL_LINEAR_MIPMAP_LINEAR;
 }
 
 Texture::Texture(int width, int height) : width_(width), height_(height), levels_(1) {
@@ -24,7 +24,9 @@ Texture::~Texture() {
     if (id_) glDeleteTextures(1, &id_);
 }
 
-Texture::Texture(Texture&& o) noexcept { *this = std::move(o); }
+Texture::Texture(Texture&& o) noexcept {
+    *this = std::move(o);
+}
 
 Texture& Texture::operator=(Texture&& o) noexcept {
     if (this != &o) {
@@ -48,12 +50,10 @@ Texture createTexture(const OIIO::ImageBuf& image, ImageRows rows, const Sampler
     return createTexture(std::vector<OIIO::ImageBuf>{image}, rows, sampler);
 }
 
-Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
-                      const Sampler& sampler) {
+Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows, const Sampler& sampler) {
     const OIIO::ImageSpec& spec = levels.at(0).spec();
     Texture texture(spec.width, spec.height);
-    texture.isFloat_ = spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::FLOAT;
+    texture.isFloat_ = spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT;
     const OIIO::TypeDesc type = texture.isFloat_ ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
     glBindTexture(GL_TEXTURE_2D, texture.id());
     // RGBA rows are 4-byte aligned anyway, but the default unpack alignment
@@ -65,8 +65,8 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
         const int w = rgba.spec().width, h = rgba.spec().height;
         std::vector<unsigned char> pixels(size_t(w) * h * 4 * type.size());
         rgba.get_pixels(OIIO::ROI::All(), type, pixels.data());
-        glTexImage2D(GL_TEXTURE_2D, GLint(level), texture.isFloat_ ? GL_RGBA32F : GL_RGBA8, w, h, 0,
-                     GL_RGBA, texture.isFloat_ ? GL_FLOAT : GL_UNSIGNED_BYTE, pixels.data());
+        glTexImage2D(GL_TEXTURE_2D, GLint(level), texture.isFloat_ ? GL_RGBA32F : GL_RGBA8, w, h, 0, GL_RGBA,
+                     texture.isFloat_ ? GL_FLOAT : GL_UNSIGNED_BYTE, pixels.data());
     }
     texture.levels_ = int(levels.size());
     if (levels.size() > 1) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
@@ -76,8 +76,7 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
 }
 
 float maxAnisotropy() {
-    if (!GLAD_GL_ARB_texture_filter_anisotropic && !GLAD_GL_EXT_texture_filter_anisotropic)
-        return 1.0f;
+    if (!GLAD_GL_ARB_texture_filter_anisotropic && !GLAD_GL_EXT_texture_filter_anisotropic) return 1.0f;
     float most = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &most);
     return most;
@@ -96,8 +95,7 @@ void applySampler(Texture& texture, const Sampler& s) {
     glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, s.lodBias);
     const float most = maxAnisotropy();
-    if (most > 1.0f)
-        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, std::clamp(s.anisotropy, 1.0f, most));
+    if (most > 1.0f) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, std::clamp(s.anisotropy, 1.0f, most));
     TEXMAP_GL_CHECK();
 }
 

@@ -4,7 +4,6 @@
 // Procedural test images live in procedural.h.
 #pragma once
 #include <glm/vec4.hpp>
-
 #include <vector>
 
 #include "gl.h"
@@ -34,7 +33,7 @@ struct Sampler {
 bool usesMipmaps(GLenum minFilter);
 
 class Texture {
-public:
+  public:
     Texture() = default;
     Texture(int width, int height);  // glGenTextures only; upload with uploadImage
     ~Texture();
@@ -49,7 +48,7 @@ public:
     int levels() const { return levels_; }
     bool isFloat() const { return isFloat_; }
 
-private:
+  private:
     friend Texture createTexture(const std::vector<OIIO::ImageBuf>&, ImageRows, const Sampler&);
     friend void applySampler(Texture&, const Sampler&);
     GLuint id_ = 0;

@@ -10,7 +10,9 @@
 
 namespace texmap {
 
-static Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+static Window* self(GLFWwindow* w) {
+    return static_cast<Window*>(glfwGetWindowUserPointer(w));
+}
 
 Window::Window(const WindowOptions& o) {
     glfwSetErrorCallback([](int, const char* message) { std::fprintf(stderr, "glfw: %s\n", message); });
@@ -56,12 +58,26 @@ Window::~Window() {
     glfwTerminate();
 }
 
-bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
-void Window::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void Window::swapBuffers() { glfwSwapBuffers(window_); }
-void Window::pollEvents() { glfwPollEvents(); }
-void Window::framebufferSize(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
-std::string Window::version() const { return reinterpret_cast<const char*>(glGetString(GL_VERSION)); }
-std::string Window::renderer() const { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
+bool Window::shouldClose() const {
+    return glfwWindowShouldClose(window_);
+}
+void Window::close() {
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+void Window::swapBuffers() {
+    glfwSwapBuffers(window_);
+}
+void Window::pollEvents() {
+    glfwPollEvents();
+}
+void Window::framebufferSize(int& w, int& h) const {
+    glfwGetFramebufferSize(window_, &w, &h);
+}
+std::string Window::version() const {
+    return reinterpret_cast<const char*>(glGetString(GL_VERSION));
+}
+std::string Window::renderer() const {
+    return reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+}
 
 }  // namespace texmap

@@ -17,7 +17,7 @@ struct WindowOptions {
 };
 
 class Window {
-public:
+  public:
     explicit Window(const WindowOptions& options);  // throws Error without a display
     ~Window();
     Window(const Window&) = delete;
@@ -38,7 +38,7 @@ public:
     std::function<void(double dy)> onScroll;
     std::function<void(int width, int height)> onResize;  // framebuffer pixels
 
-private:
+  private:
     GLFWwindow* window_ = nullptr;
 };
 

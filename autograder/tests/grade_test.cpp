@@ -1,12 +1,11 @@
 // Whole-submission grading: the solution earns full marks on every backend
 // and with llvmpipe's narrower vector path; the shipped stubs grade without
 // a crash and score low.
-#include "grader.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
+#include "grader.h"
 #include "grader_test_util.h"
 
 namespace texmap {

@@ -18,7 +18,8 @@ void plantLab(const std::string& dir, const std::string& lab, bool solution,
     fs::create_directories(dir + "/" + lab);
     for (const auto& f : l.studentFiles) {
         // From this source tree, whatever TEXMAP_ROOT a private root has set.
-        std::string text = readFile(std::string(TEXMAP_SOURCE_DIR) + (solution ? "/solutions/" : "/labs/") + lab + "/" + f);
+        std::string text =
+            readFile(std::string(TEXMAP_SOURCE_DIR) + (solution ? "/solutions/" : "/labs/") + lab + "/" + f);
         if (text.empty()) throw Error("no " + lab + "/" + f + " to plant");
         if (edit) edit(text);
         std::ofstream(dir + "/" + lab + "/" + f) << text;
@@ -29,13 +30,15 @@ PrivateRoot::PrivateRoot(const std::string& lab, const std::string& planText) {
     std::string real = TEXMAP_SOURCE_DIR;
     fs::create_directories(dir.path + "/autograder/plans");
     fs::create_directory_symlink(real + "/labs", dir.path + "/labs");
-    for (const char* sub : {"golden", "probes", "mistakes"})
+    for (const char* sub : {"golden", "mistakes"})
         fs::create_directory_symlink(real + "/autograder/" + sub, dir.path + "/autograder/" + sub);
     dir.file("autograder/plans/" + lab + ".toml", planText);
     setenv("TEXMAP_ROOT", dir.path.c_str(), 1);
 }
 
-PrivateRoot::~PrivateRoot() { unsetenv("TEXMAP_ROOT"); }
+PrivateRoot::~PrivateRoot() {
+    unsetenv("TEXMAP_ROOT");
+}
 
 bool backendWorksInChild(Backend backend) {
     pid_t pid = fork();

@@ -57,7 +57,8 @@ TEST(Plan, EveryLabHasAPlanAHandoutScenesAndASolution) {
         EXPECT_TRUE(std::filesystem::is_regular_file(root + "/docs/labs/" + lab.id + ".md")) << lab.id;
         EXPECT_TRUE(std::filesystem::is_directory(root + "/labs/" + lab.id + "/scenes")) << lab.id;
         for (const auto& f : lab.studentFiles)
-            EXPECT_TRUE(std::filesystem::is_regular_file(root + "/solutions/" + lab.id + "/" + f)) << lab.id << "/" << f;
+            EXPECT_TRUE(std::filesystem::is_regular_file(root + "/solutions/" + lab.id + "/" + f))
+                << lab.id << "/" << f;
     }
     EXPECT_GE(allLabs().size(), 2u);
 }

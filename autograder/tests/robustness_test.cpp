@@ -36,8 +36,10 @@ TEST(Robustness, CompileErrorScoresThatLabZeroWithFileAndLineAndOthersStillGrade
     for (const TestResult* t : ofLab(r, "01-filters")) {
         EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
         EXPECT_EQ(t->score, 0);
-        EXPECT_NE(t->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos) << t->output;
-        EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos) << "the private copy's path leaked: " << t->output;
+        EXPECT_NE(t->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
+            << t->output;
+        EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos)
+            << "the private copy's path leaked: " << t->output;
     }
     for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << t->output;
 }
@@ -69,9 +71,12 @@ TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
         size_t at = text.find("vec4 sampleBilinear(");
         ASSERT_NE(at, std::string::npos);
-        text.insert(at, "float spin(float s) {\n    float a = 0.0;\n    for (int k = 0; k < 65535; ++k) a += sin(float(k) * s + a);\n"
-                        "    return a;\n}\n#define SPIN4 acc += spin(uv.y + acc); acc += spin(uv.x + acc); acc += spin(acc); "
-                        "acc += spin(acc + 1.0);\n#define SPIN16 SPIN4 SPIN4 SPIN4 SPIN4\n");
+        text.insert(
+            at,
+            "float spin(float s) {\n    float a = 0.0;\n    for (int k = 0; k < 65535; ++k) a += sin(float(k) * s + "
+            "a);\n"
+            "    return a;\n}\n#define SPIN4 acc += spin(uv.y + acc); acc += spin(uv.x + acc); acc += spin(acc); "
+            "acc += spin(acc + 1.0);\n#define SPIN16 SPIN4 SPIN4 SPIN4 SPIN4\n");
         at = text.find("    ivec2 size = levelSize(t, level);\n    vec2 a = uv");
         ASSERT_NE(at, std::string::npos);
         text.insert(at, "    float acc = 0.0;\n    SPIN16 SPIN16 SPIN16 SPIN16\n    uv.x += acc * 1e-30;\n");
@@ -137,9 +142,17 @@ TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
         EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "notes.txt"), r.ignored.end());
         EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "build/huge.bin"), r.ignored.end());
     };
-    refused([&](const std::string& p) { fs::create_symlink(solutions + "/01-filters/filters.glsl", p); }, "symbolic link");
+    refused([&](const std::string& p) { fs::create_symlink(solutions + "/01-filters/filters.glsl", p); },
+            "symbolic link");
     refused([](const std::string& p) { std::ofstream(p) << std::string(300 * 1024, ' '); }, "over the limit");
-    refused([](const std::string& p) { std::ofstream(p, std::ios::binary) << std::string("\x7f" "ELF\0\0\1", 7); }, "binary");
+    refused(
+        [](const std::string& p) {
+            std::ofstream(p, std::ios::binary) << std::string(
+                "\x7f"
+                "ELF\0\0\1",
+                7);
+        },
+        "binary");
     // A linked folder is not followed either.
     test::TempDir sub;
     fs::create_directory_symlink(solutions + "/01-filters", sub.path + "/01-filters");

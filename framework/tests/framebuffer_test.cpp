@@ -12,15 +12,15 @@ TEST(Framebuffer, CountsPlantedNaNAndInfPixelsOnFloatReadback) {
     Framebuffer target(16, 8, ColorFormat::RGBA32F, false);
     target.bind();
     // `zero` is a uniform so the compiler cannot fold the NaN away.
-    Program p = compileProgram(
-        {{"v", "in vec3 position; void main() { gl_Position = vec4(position, 1.0); }\n"}},
-        {{"f", "out vec4 c; uniform float zero;\n"
-               "void main() {\n"
-               "  ivec2 xy = ivec2(gl_FragCoord.xy);\n"
-               "  c = vec4(0.25);\n"
-               "  if (xy.x < 3 && xy.y < 2) c.g = zero / zero;\n"   // 6 NaN pixels
-               "  if (xy == ivec2(10, 5)) c.a = 1.0 / zero;\n"       // 1 infinite pixel
-               "}\n"}});
+    Program p = compileProgram({{"v", "in vec3 position; void main() { gl_Position = vec4(position, 1.0); }\n"}},
+                               {{"f",
+                                 "out vec4 c; uniform float zero;\n"
+                                 "void main() {\n"
+                                 "  ivec2 xy = ivec2(gl_FragCoord.xy);\n"
+                                 "  c = vec4(0.25);\n"
+                                 "  if (xy.x < 3 && xy.y < 2) c.g = zero / zero;\n"  // 6 NaN pixels
+                                 "  if (xy == ivec2(10, 5)) c.a = 1.0 / zero;\n"     // 1 infinite pixel
+                                 "}\n"}});
     p.use();
     p.set("zero", 0.0f);
     test::drawFullScreenSquare();

@@ -1,10 +1,10 @@
 #include "mesh.h"
 
-#include "error.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "error.h"
 
 namespace texmap {
 namespace {

@@ -60,7 +60,8 @@ TEST(Program, MissingFileIsNamed) {
 
 TEST(Program, UniformLookupIsCachedAndMissingIsMinusOne) {
     auto context = createHeadless();
-    Program p = compileProgram({{"v", kVertex}}, {{"f", "out vec4 c; uniform float gain; void main() { c = vec4(gain); }\n"}});
+    Program p =
+        compileProgram({{"v", kVertex}}, {{"f", "out vec4 c; uniform float gain; void main() { c = vec4(gain); }\n"}});
     p.use();
     EXPECT_GE(p.uniform("gain"), 0);
     EXPECT_EQ(p.uniform("gian"), -1);

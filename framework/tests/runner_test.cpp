@@ -21,7 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int sh(const std::string& command) { return std::system(command.c_str()); }
+int sh(const std::string& command) {
+    return std::system(command.c_str());
+}
 
 bool waitForFile(const std::string& path, int seconds) {
     for (int i = 0; i < seconds * 20; ++i) {
@@ -41,8 +43,8 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
     const Lab& lab = findLab("01-filters");
     pid_t pid = fork();
     if (pid == 0) {
-        std::vector<const char*> args = {TEXMAP_BINARY, "run", "01-filters", "--scene", "plane", "--step", "1",
-                                         "--screenshot-dir", dir.path.c_str()};
+        std::vector<const char*> args = {TEXMAP_BINARY, "run", "01-filters",       "--scene",       "plane",
+                                         "--step",      "1",   "--screenshot-dir", dir.path.c_str()};
         if (test::haveSolutions()) args.push_back("--solution");
         args.push_back(nullptr);
         execv(TEXMAP_BINARY, const_cast<char* const*>(args.data()));
@@ -51,7 +53,8 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
     // Wait until the window is mapped (focusing it earlier is an X error),
     // then focus it so XTEST key presses reach it.
     ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: 01-filters' "
-                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"), 0);
+                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"),
+              0);
     Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
     auto context = createHeadless(Backend::OSMesa);
     Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));

@@ -79,7 +79,7 @@ TEST_P(MalformedScene, IsRejectedWithFileLineAndColumn) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, MalformedScene,
     ::testing::Values(
-        BadScene{"[image]\nwidth = 64\nheight = = 3\n", "3:10", ""},                       // TOML syntax
+        BadScene{"[image]\nwidth = 64\nheight = = 3\n", "3:10", ""},  // TOML syntax
         BadScene{"[image]\nwidht = 64\n[[object]]\nmesh = \"square\"\n", "2:1", "unknown key 'image.widht'"},
         BadScene{"[image]\nwidth = \"big\"\n", "2:9", "must be an integer"},
         BadScene{"[image]\nwidth = 100000\n", "2:9", "out of range"},

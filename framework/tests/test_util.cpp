@@ -24,10 +24,12 @@ std::unique_ptr<HeadlessContext> contextOrSkip(Backend backend) {
 }
 
 Program makeBlitProgram() {
-    const char* vs = "in vec3 position; in vec2 texCoords; out vec2 uv;\n"
-                     "void main() { gl_Position = vec4(position, 1.0); uv = texCoords; }\n";
-    const char* fs = "in vec2 uv; out vec4 color; uniform sampler2D tex1;\n"
-                     "void main() { color = texture(tex1, uv); }\n";
+    const char* vs =
+        "in vec3 position; in vec2 texCoords; out vec2 uv;\n"
+        "void main() { gl_Position = vec4(position, 1.0); uv = texCoords; }\n";
+    const char* fs =
+        "in vec2 uv; out vec4 color; uniform sampler2D tex1;\n"
+        "void main() { color = texture(tex1, uv); }\n";
     return compileProgram({{"blit.vert", vs}}, {{"blit.frag", fs}});
 }
 
@@ -37,9 +39,13 @@ void drawFullScreenSquare() {
     square->draw();
 }
 
-bool haveSolutions() { return std::filesystem::is_directory(projectRoot() + "/solutions"); }
+bool haveSolutions() {
+    return std::filesystem::is_directory(projectRoot() + "/solutions");
+}
 
-std::string referenceShaders(const Lab& lab) { return shaderDir(lab, haveSolutions(), ""); }
+std::string referenceShaders(const Lab& lab) {
+    return shaderDir(lab, haveSolutions(), "");
+}
 
 std::string backendParamName(const ::testing::TestParamInfo<Backend>& info) {
     return backendName(info.param);
@@ -95,7 +101,7 @@ static bool startXvfb(int n) {
                static_cast<char*>(nullptr));
         _exit(127);
     }
-    for (int waited = 0; waited < 100; ++waited) {  // up to 10 s
+    for (int waited = 0; waited < 100; ++waited) {           // up to 10 s
         if (waitpid(xvfb, nullptr, WNOHANG) == xvfb) break;  // it exited: display taken
         if (std::filesystem::exists(socket)) {
             static bool registered = false;

@@ -13,7 +13,7 @@
 // Helpers you may call (common.glsl): fetchTexel(t, ij, level, border) and
 // levelSize(t, level).
 
-// TODO(L1.1) Handout section 2, "Wrapping".
+// TODO(L1.1) Handout section 3, "Wrapping".
 // The texel index GL reads for integer index i in a row of `size` texels,
 // under wrap `mode`. Must be right for negative i and for i >= size. For
 // CLAMP_TO_BORDER return -1 when i falls outside 0..size-1 (fetchTexel then
@@ -23,14 +23,14 @@ int wrapIndex(int i, int size, int mode) {
     return 0;
 }
 
-// TODO(L1.2) Handout section 3, "Nearest".
+// TODO(L1.2) Handout section 4, "Nearest".
 // GL_NEAREST on one mip level: the texel whose square contains uv.
 vec4 sampleNearest(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     // TODO(L1.2): replace this line.
     return TODO_COLOR;
 }
 
-// TODO(L1.3) Handout section 4, "Linear".
+// TODO(L1.3) Handout section 5, "Linear".
 // GL_LINEAR on one mip level: the weighted average of the four texels whose
 // centres surround uv. Texel centres sit at half-integers in texel space.
 // Wrap each of the four indices on its own.
@@ -39,7 +39,7 @@ vec4 sampleBilinear(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     return TODO_COLOR;
 }
 
-// TODO(L1.4) Handout section 5, "Level of detail".
+// TODO(L1.4) Handout section 6, "Level of detail".
 // lambda for a pixel whose uv changes by uvDx per pixel to the right and uvDy
 // per pixel up, on a texture whose level 0 is `size` texels: log2 of the
 // larger footprint length in texels, plus `bias`. When the footprint is zero
@@ -49,7 +49,7 @@ float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias) {
     return 0.0;
 }
 
-// TODO(L1.5) Handout section 6, "Trilinear".
+// TODO(L1.5) Handout section 7, "Trilinear".
 // GL_LINEAR_MIPMAP_LINEAR for a given lambda: bilinear on level floor(lambda)
 // and the next, blended by the fraction of lambda. lambda <= 0 reads level 0
 // only; past `lastLevel` use lastLevel alone.

@@ -79,7 +79,8 @@ TEST(Labs, EveryTaskIsTaggedAndEverySolutionIsFinished) {
             std::set<std::string> tasks;
             for (std::sregex_iterator it(stub.begin(), stub.end(), tag), end; it != end; ++it) tasks.insert((*it)[1]);
             EXPECT_GE(tasks.size(), 4u) << lab.id << "/" << file;
-            EXPECT_NE(stub.find("docs/labs/" + lab.id + ".md"), std::string::npos) << "the stub must point at its handout";
+            EXPECT_NE(stub.find("docs/labs/" + lab.id + ".md"), std::string::npos)
+                << "the stub must point at its handout";
             if (test::haveSolutions()) {
                 std::string solution = read(shaderDir(lab, true, "") + "/" + file);
                 EXPECT_EQ(solution.find("TODO"), std::string::npos) << "solutions/" << lab.id << "/" << file;

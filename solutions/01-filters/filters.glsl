@@ -19,7 +19,7 @@ int floorMod(int i, int n) {
     return i >= 0 ? i % n : n - 1 - (-i - 1) % n;
 }
 
-// L1.1 Handout section 2, "Wrapping".
+// L1.1 Handout section 3, "Wrapping".
 // The texel index GL reads for integer index i in a row of `size` texels,
 // under wrap `mode`. Must be right for negative i and for i >= size. For
 // CLAMP_TO_BORDER return -1 when i falls outside 0..size-1 (fetchTexel then
@@ -40,7 +40,7 @@ ivec2 wrapTexel(ivec2 ij, ivec2 size, ivec2 wrap) {
     return (w.x < 0 || w.y < 0) ? ivec2(-1) : w;
 }
 
-// L1.2 Handout section 3, "Nearest".
+// L1.2 Handout section 4, "Nearest".
 // GL_NEAREST on one mip level: the texel whose square contains uv.
 vec4 sampleNearest(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     ivec2 size = levelSize(t, level);
@@ -49,7 +49,7 @@ vec4 sampleNearest(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     return fetchTexel(t, wrapTexel(ij, size, wrap), level, border);
 }
 
-// L1.3 Handout section 4, "Linear".
+// L1.3 Handout section 5, "Linear".
 // GL_LINEAR on one mip level: the weighted average of the four texels whose
 // centres surround uv. Texel centres sit at half-integers in texel space.
 // Wrap each of the four indices on its own.
@@ -66,7 +66,7 @@ vec4 sampleBilinear(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
 }
 
-// L1.4 Handout section 5, "Level of detail".
+// L1.4 Handout section 6, "Level of detail".
 // lambda for a pixel whose uv changes by uvDx per pixel to the right and uvDy
 // per pixel up, on a texture whose level 0 is `size` texels: log2 of the
 // larger footprint length in texels, plus `bias`. When the footprint is zero
@@ -79,7 +79,7 @@ float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias) {
     return log2(rho) + bias;
 }
 
-// L1.5 Handout section 6, "Trilinear".
+// L1.5 Handout section 7, "Trilinear".
 // GL_LINEAR_MIPMAP_LINEAR for a given lambda: bilinear on level floor(lambda)
 // and the next, blended by the fraction of lambda. lambda <= 0 reads level 0
 // only; past `lastLevel` use lastLevel alone.

@@ -10,7 +10,7 @@
 //           inside it between vertices
 // Helper you may use (common.glsl): the constant PI.
 
-// L2.1 Handout section 1, "The lecture's square".
+// L2.1 Handout section 2, "The lecture's square".
 // The colour of texture t at texCoords, which come from the lecture's table
 // (top edge t = 0). Filtering and wrapping are t's own sampler state, so any
 // texCoords is valid, also outside [0,1].
@@ -19,7 +19,7 @@ vec4 lookupFace(sampler2D t, vec2 texCoords) {
     return texture(t, texCoords);
 }
 
-// L2.2 Handout section 2, "A texture matrix".
+// L2.2 Handout section 3, "A texture matrix".
 // The 3x3 matrix M for 2D texture coordinates in homogeneous form, applied
 // as (M * vec3(st, 1.0)).xy to the naive st = ((x+1)/2, (y+1)/2) of the
 // square, that shows the image upright: s stays, t becomes 1 - t. GLSL
@@ -30,7 +30,7 @@ mat3 uprightTextureMatrix() {
                 0.0, 1.0, 1.0);   // column 2: ...and shifted up by 1
 }
 
-// L2.3 Handout section 3, "The lecture's first try".
+// L2.3 Handout section 4, "The lecture's first try".
 // The sphere's x and y taken directly as texture coordinates, each in -1..1
 // (the scenes use REPEAT, so every unit of coordinate is one copy of the
 // image). Return them unchanged: no scaling, no flip. No degenerate case.
@@ -38,7 +38,7 @@ vec2 sphereTexCoordsXY(vec3 pModel) {
     return pModel.xy;
 }
 
-// L2.4 Handout section 4, "Latitude and longitude".
+// L2.4 Handout section 5, "Latitude and longitude".
 // Longitude and latitude of the direction of pModel, in the convention of
 // the sphere mesh (framework/mesh.cpp), y up:
 //   u = atan(x, z) / (2 pi), wrapped into [0,1): 0 at +z, growing towards +x
@@ -62,7 +62,7 @@ vec2 sphereTexCoordsLatLong(vec3 pModel) {
     return vec2(u, v);
 }
 
-// L2.5 Handout section 5, "The seam".
+// L2.5 Handout section 6, "The seam".
 // texture(t, uv) for uv from sphereTexCoordsLatLong, but without the line
 // at the seam: sample at uv with textureGrad, giving it derivatives of u
 // that do not jump. Of fract(u) (jumps at u = 0) and fract(u + 0.5) - 0.5

@@ -1,12 +1,12 @@
 // Lab 2's function tests. The expected values come from the lecture's
 // definitions in double precision: the texture matrix flips t, the first
 // try uses x and y, and latitude-longitude follows framework/mesh.cpp.
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
-#include "filters_reference.h"
 #include "functions.h"
 #include "procedural.h"
+#include "sampling.h"
 #include "texture.h"
 
 namespace texmap {
@@ -14,15 +14,21 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
+// The lab applies the matrix to (s, t, 1) and keeps xy: so does the test, so
+// any matrix that moves every point where the lab needs it is right.
+const char* kUprightApplied = R"(vec2 uprightApplied(vec2 st) { return (uprightTextureMatrix() * vec3(st, 1.0)).xy; }
+)";
+
 std::vector<FunctionCase> uprightCases() {
     std::vector<FunctionCase> out;
     for (float s : {0.0f, 0.25f, 1.0f, -0.5f})
         for (float t : {0.0f, 0.1f, 0.5f, 1.0f, 2.0f}) {
             FunctionCase c;
-            c.in0 = glm::vec4(s, t, 0, 0);
-            c.expected = glm::dvec4(s, 1.0 - double(t), 1, 1);
+            c.in = {glm::vec2(s, t)};
+            c.expected = {glm::dvec2(s, 1.0 - double(t))};
             c.tolerance = 1e-6;
-            c.call = format("(uprightTextureMatrix() * vec3(%g, %g, 1)).xyz", s, t);
+            c.call = format("(uprightTextureMatrix() * vec3(%g, %g, 1)).xy", s, t);
+            c.group = s >= 0 && s <= 1 && t >= 0 && t <= 1 ? "corners and inside" : "outside the square";
             out.push_back(c);
         }
     return out;
@@ -47,13 +53,21 @@ std::vector<glm::vec3> spherePoints() {
     return p;
 }
 
+std::string sphereGroup(glm::vec3 p) {
+    if (p == glm::vec3(0)) return "the centre";
+    if (p.x == 0 && p.z == 0) return "on the axis (poles)";
+    if (std::fabs(p.x) < 1e-3f && p.z > 0) return "beside the seam";
+    return "ordinary points";
+}
+
 std::vector<FunctionCase> xyCases() {
     std::vector<FunctionCase> out;
     for (glm::vec3 p : spherePoints()) {
         FunctionCase c;
-        c.in0 = glm::vec4(p, 0);
-        c.expected = glm::dvec4(p.x, p.y, 0, 1);
+        c.in = {p};
+        c.expected = {glm::dvec2(p.x, p.y)};
         c.call = format("sphereTexCoordsXY(vec3(%.7g, %.7g, %.7g))", p.x, p.y, p.z);
+        c.group = sphereGroup(p);
         out.push_back(c);
     }
     return out;
@@ -65,7 +79,7 @@ std::vector<FunctionCase> latLongCases() {
     points.push_back(glm::vec3(0));
     for (glm::vec3 p : points) {
         FunctionCase c;
-        c.in0 = glm::vec4(p, 0);
+        c.in = {p};
         glm::dvec3 d(p);
         double len = glm::length(d);
         double u = 0, v = 0.5;
@@ -75,12 +89,13 @@ std::vector<FunctionCase> latLongCases() {
             if (u < 0) u += 1;
             v = std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi;
         }
-        c.expected = glm::dvec4(u, v, 0, 1);
         c.tolerance = 2e-6;
         // Just left of the seam, u is 1 - tiny in exact arithmetic; in float
         // it may round to 1, which a correct answer turns into 0.
-        if (u > 1 - 1e-6) c.expected.x = 0, c.tolerance = 1.0 - u + 2e-6;
+        if (u > 1 - 1e-6) c.tolerance = 1.0 - u + 2e-6, u = 0;
+        c.expected = {glm::dvec2(u, v)};
         c.call = format("sphereTexCoordsLatLong(vec3(%.7g, %.7g, %.7g))", p.x, p.y, p.z);
+        c.group = sphereGroup(p);
         out.push_back(c);
     }
     return out;
@@ -88,14 +103,15 @@ std::vector<FunctionCase> latLongCases() {
 
 std::vector<FunctionCase> lookupCases() {
     std::vector<FunctionCase> out;
-    reference::CodeTexture t{8, 8, glm::dvec4(0)};
+    sampling::CodeTexture t{8, 8, glm::dvec4(0)};
     for (float s : {0.01f, 0.2f, 0.5f, 0.97f, 1.3f, -0.3f})
         for (float tt : {0.02f, 0.4f, 0.99f, 2.6f}) {
             FunctionCase c;
-            c.in0 = glm::vec4(s, tt, 0, 0);
-            c.expected = reference::nearest(t, {s, tt}, 0, {reference::kRepeat, reference::kRepeat});
+            c.in = {0, glm::vec2(s, tt)};
+            c.expected = {sampling::nearest(t, {s, tt}, 0, {sampling::kRepeat, sampling::kRepeat})};
             c.tolerance = 1e-6;
             c.call = format("lookupFace(tex, vec2(%g, %g))", s, tt);
+            c.group = s >= 0 && s <= 1 && tt >= 0 && tt <= 1 ? "inside [0, 1]" : "outside [0, 1] (REPEAT)";
             out.push_back(c);
         }
     return out;
@@ -109,15 +125,21 @@ std::shared_ptr<void> bindLookupTexture(Program& probe) {
     return t;
 }
 
-std::string show2(const glm::dvec4& v) { return showNumbers(v, 2); }
-std::string show3(const glm::dvec4& v) { return showNumbers(v, 3); }
-std::string show4(const glm::dvec4& v) { return showNumbers(v, 4); }
+FunctionSuite suite(const char* task, const std::string& signature, std::function<std::vector<FunctionCase>()> cases) {
+    FunctionSuite s;
+    s.lab = "02-faces", s.task = task, s.signature = signature, s.cases = std::move(cases);
+    return s;
+}
 
 const bool registered = [] {
-    registerFunctionSuite({"02-faces", "lookupFace", 4, lookupCases, bindLookupTexture, show4});
-    registerFunctionSuite({"02-faces", "uprightTextureMatrix", 3, uprightCases, nullptr, show3});
-    registerFunctionSuite({"02-faces", "sphereTexCoordsXY", 2, xyCases, nullptr, show2});
-    registerFunctionSuite({"02-faces", "sphereTexCoordsLatLong", 2, latLongCases, nullptr, show2});
+    FunctionSuite lookup = suite("L2.1", "vec4 lookupFace(sampler2D t, vec2 texCoords)", lookupCases);
+    lookup.samplers = {"code8x8"}, lookup.bind = bindLookupTexture;
+    registerFunctionSuite(lookup);
+    FunctionSuite upright = suite("L2.2", "vec2 uprightApplied(vec2 st)", uprightCases);
+    upright.function = "uprightTextureMatrix", upright.adapter = kUprightApplied;
+    registerFunctionSuite(upright);
+    registerFunctionSuite(suite("L2.3", "vec2 sphereTexCoordsXY(vec3 pModel)", xyCases));
+    registerFunctionSuite(suite("L2.4", "vec2 sphereTexCoordsLatLong(vec3 pModel)", latLongCases));
     return true;
 }();
 

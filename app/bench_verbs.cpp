@@ -11,8 +11,11 @@
 #include "batch.h"
 #include "context.h"
 #include "functions.h"
+#include "graded.h"
 #include "grader.h"
+#include "probe.h"
 #include "renderer.h"
+#include "stats.h"
 #include "verbs.h"
 
 namespace texmap {
@@ -20,7 +23,9 @@ namespace texmap {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+static double since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // One context, every distinct program compiled once and drawn once: the
 // least any grader of these tests must spend, measured in a child process
@@ -38,9 +43,7 @@ static double lowerBound() {
             Program program = loadProgram(lab.programFiles(dir));
             for (const TestSpec& t : plan.tests) {
                 if (t.kind == "image") {
-                    Scene scene = loadScene(lab.folder() + "/scenes/" + t.name + ".toml");
-                    scene.format = ColorFormat::RGBA32F;
-                    renderScene(scene, lab, program, t.step ? t.step : (scene.step ? scene.step : lab.lastStep()));
+                    renderGraded(gradedRender(lab, t), lab, program);
                 } else if (const FunctionSuite* suite = findFunctionSuite(lab.id, t.name)) {
                     Program probe = compileProbe(lab, *suite, dir);
                     runProbe(*suite, probe, suite->cases());
@@ -70,12 +73,14 @@ static int benchGrade(int runs, int batch) {
         tests = gradeSubmission(solutions, GradeOptions{}).tests.size();
         full.push_back(since(t0));
     }
-    std::printf("one full submission (%zu tests), median of %d: %.2f s; lower bound %.2f s "
-                "(one context, each distinct program compiled and drawn once)\n",
-                tests, runs, median(full), median(lower));
+    std::printf(
+        "one full submission (%zu tests), median of %d: %.2f s; lower bound %.2f s "
+        "(one context, each distinct program compiled and drawn once)\n",
+        tests, runs, median(full), median(lower));
     fs::path tmp = fs::temp_directory_path() / ("texmap-bench-" + std::to_string(getpid()));
     fs::create_directories(tmp / "class");
-    for (int s = 0; s < batch; ++s) fs::copy(solutions, tmp / "class" / ("student" + std::to_string(s)), fs::copy_options::recursive);
+    for (int s = 0; s < batch; ++s)
+        fs::copy(solutions, tmp / "class" / ("student" + std::to_string(s)), fs::copy_options::recursive);
     for (int jobs : {1, 2}) {
         BatchOptions o;
         o.submissions = (tmp / "class").string();
@@ -85,8 +90,9 @@ static int benchGrade(int runs, int batch) {
         auto t0 = Clock::now();
         BatchSummary summary = gradeAll(o);
         double seconds = since(t0);
-        std::printf("batch of %d with --jobs %d: %.1f s (%.2f s a student; lower bound %.1f s for the batch on one core)%s\n",
-                    batch, jobs, seconds, seconds / batch, median(lower) * batch, summary.failed ? ", SOME FAILED" : "");
+        std::printf(
+            "batch of %d with --jobs %d: %.1f s (%.2f s a student; lower bound %.1f s for the batch on one core)%s\n",
+            batch, jobs, seconds, seconds / batch, median(lower) * batch, summary.failed ? ", SOME FAILED" : "");
     }
     fs::remove_all(tmp);
     return 0;
@@ -94,7 +100,8 @@ static int benchGrade(int runs, int batch) {
 
 void addBenchVerbs(CLI::App& app, Verbs& verbs) {
     auto runs = std::make_shared<int>(3), batch = std::make_shared<int>(50);
-    CLI::App* b = app.add_subcommand("bench-grade", "Benchmark grading: one submission, and a batch with --jobs 1 and 2");
+    CLI::App* b =
+        app.add_subcommand("bench-grade", "Benchmark grading: one submission, and a batch with --jobs 1 and 2");
     b->add_option("--runs", *runs, "Runs for the medians")->check(CLI::Range(1, 50));
     b->add_option("--batch", *batch, "Students in the batch")->check(CLI::Range(1, 1000));
     verbs.add(b, [runs, batch] { return benchGrade(*runs, *batch); });

@@ -9,30 +9,22 @@
 
 #include "context.h"
 #include "error.h"
+#include "graded.h"
 #include "image.h"
 #include "lab.h"
 #include "renderer.h"
 #include "runner.h"
+#include "stats.h"
 #include "verbs.h"
 
 namespace texmap {
-
-// SCENE may be a path, or a scene name inside the lab's scenes/ folder.
-std::string resolveScene(const Lab* lab, const std::string& scene) {
-    namespace fs = std::filesystem;
-    if (fs::is_regular_file(scene) || !lab) return scene;
-    for (const std::string& candidate : {lab->folder() + "/scenes/" + scene,
-                                         lab->folder() + "/scenes/" + scene + ".toml"})
-        if (fs::is_regular_file(candidate)) return candidate;
-    throw Error(where(scene) + "no such scene (nor in " + lab->folder() + "/scenes/)");
-}
 
 static int info() {
     for (Backend b : {Backend::OSMesa, Backend::EGL}) {
         BackendReport r = probeBackend(b);
         if (r.available)
-            std::printf("%-7s available  GL %s | %s | max anisotropy %.0f\n", backendName(b),
-                        r.info.version.c_str(), r.info.renderer.c_str(), r.info.maxAnisotropy);
+            std::printf("%-7s available  GL %s | %s | max anisotropy %.0f\n", backendName(b), r.info.version.c_str(),
+                        r.info.renderer.c_str(), r.info.maxAnisotropy);
         else
             std::printf("%-7s unavailable: %s\n", backendName(b), r.whyNot.c_str());
     }
@@ -51,23 +43,22 @@ struct RenderOptions {
 
 static int render(const RenderOptions& o) {
     const Lab* lab = o.args.size() == 2 ? &findLab(o.args[0]) : nullptr;
-    std::string path = resolveScene(lab, o.args.back());
-    Scene scene = loadScene(path);
     if (!lab) {
-        if (scene.lab.empty()) throw Error(where(path) + "the scene names no lab: give one, as in `texmap render LAB SCENE`");
-        lab = &findLab(scene.lab);
+        Scene named = loadScene(o.args.back());
+        if (named.lab.empty())
+            throw Error(where(o.args.back()) + "the scene names no lab: give one, as in `texmap render LAB SCENE`");
+        lab = &findLab(named.lab);
     }
-    int step = o.step >= 0 ? o.step : (scene.step ? scene.step : lab->lastStep());
-    if (step < 1 || step > lab->lastStep())
-        throw Error("step " + std::to_string(step) + " out of range: lab " + lab->id + " has steps 1 to " +
-                    std::to_string(lab->lastStep()));
+    GradedRender g = gradedRender(*lab, o.args.back(), o.step);
+    const Scene& scene = g.scene;
+    const int step = g.step;
     auto context = createHeadless(parseBackend(o.backend));
     Program program = loadProgram(lab->programFiles(shaderDir(*lab, o.solution, o.shaders)));
-    OIIO::ImageBuf image = renderScene(scene, *lab, program, step);
+    OIIO::ImageBuf image = renderScene(scene, *lab, program, step);  // in the scene's own format
     long bad = scene.format == ColorFormat::RGBA32F ? countNonFinite(image) : 0;
     saveImage(image, o.out);
-    std::printf("%s: %dx%d, lab %s step %d, %s (%s)%s\n", o.out.c_str(), scene.width, scene.height,
-                lab->id.c_str(), step, context->info().backend.c_str(), context->info().renderer.c_str(),
+    std::printf("%s: %dx%d, lab %s step %d, %s (%s)%s\n", o.out.c_str(), scene.width, scene.height, lab->id.c_str(),
+                step, context->info().backend.c_str(), context->info().renderer.c_str(),
                 bad ? (", " + std::to_string(bad) + " NaN/Inf pixels").c_str() : "");
     return 0;
 }
@@ -86,9 +77,9 @@ static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
             auto context = createHeadless(backend);
             auto t1 = std::chrono::steady_clock::now();
             const Lab& lab = allLabs().front();
-            Scene scene = loadScene(lab.folder() + "/scenes/" + "bench.toml");
+            Scene scene = loadScene(lab.scenePath("bench"));
             Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
-            renderScene(scene, lab, program, lab.lastStep());
+            renderScene(scene, lab, program, lab.stepFor(scene));
             auto t2 = std::chrono::steady_clock::now();
             result[0] = std::chrono::duration<double, std::milli>(t1 - t0).count();
             result[1] = std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -123,11 +114,16 @@ static int benchContext(int runs) {
             std::printf("%-8s unavailable\n", backendName(b));
             continue;
         }
-        std::printf("%-8s %11.1f ms %11.1f ms %8.1f..%.1f ms\n", backendName(b), median(create),
-                    median(frame), *std::min_element(create.begin(), create.end()),
-                    *std::max_element(create.begin(), create.end()));
+        std::printf("%-8s %11.1f ms %11.1f ms %8.1f..%.1f ms\n", backendName(b), median(create), median(frame),
+                    *std::min_element(create.begin(), create.end()), *std::max_element(create.begin(), create.end()));
     }
     return 0;
+}
+
+// The window compares with a golden image where no solution is at hand.
+static RunOptions withGoldens(RunOptions o) {
+    o.goldenFor = [lab = o.lab](const std::string& scene, int step) { return goldenFor(findLab(lab), scene, step); };
+    return o;
 }
 
 static void addRunVerbs(CLI::App& app, Verbs& verbs) {
@@ -140,7 +136,7 @@ static void addRunVerbs(CLI::App& app, Verbs& verbs) {
     run->add_option("--step", o->step, "Lecture step to start at");
     run->add_option("--screenshot-dir", o->screenshotDir, "Where the S key saves PNGs (default: here)");
     run->get_option("--solution")->excludes("--shaders");
-    verbs.add(run, [o] { return runLab(*o); });
+    verbs.add(run, [o] { return runLab(withGoldens(*o)); });
 
     auto d = std::make_shared<RunOptions>();
     CLI::App* demo = app.add_subcommand("demo", "Step through a lab's lecture steps with the solution, for class");
@@ -150,7 +146,7 @@ static void addRunVerbs(CLI::App& app, Verbs& verbs) {
     demo->add_option("--screenshot-dir", d->screenshotDir, "Where the S key saves PNGs");
     verbs.add(demo, [d] {
         d->solution = true, d->lecture = true;
-        return runLab(*d);
+        return runLab(withGoldens(*d));
     });
 }
 
@@ -161,7 +157,8 @@ void addFrameworkVerbs(CLI::App& app, Verbs& verbs) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* r = app.add_subcommand("render", "Render a scene headlessly to an image file");
     r->add_option("args", o->args, "[LAB] SCENE: a scene file, or a scene name in the lab's scenes/")
-        ->required()->expected(1, 2);
+        ->required()
+        ->expected(1, 2);
     r->add_option("-o,--out", o->out, "Output image (PNG, EXR, ...)")->required();
     r->add_flag("--solution", o->solution, "Use solutions/ instead of the student files in labs/");
     r->add_option("--shaders", o->shaders, "Use the student files in this folder (a submission)");

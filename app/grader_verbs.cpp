@@ -1,7 +1,5 @@
 // The autograder's verbs: grade, grade-all, goldens, export-student,
-// mutants and bench-grade.
-#include "verbs.h"
-
+// tasks and mutants.
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,11 +10,14 @@
 #include "batch.h"
 #include "error.h"
 #include "export.h"
+#include "files.h"
 #include "formats.h"
 #include "goldens.h"
 #include "grader.h"
 #include "mistakes.h"
 #include "report_html.h"
+#include "tasks.h"
+#include "verbs.h"
 
 namespace texmap {
 
@@ -29,7 +30,9 @@ struct GradeArgs {
 };
 
 static int grade(GradeArgs& a) {
-    std::string dir = a.solution ? projectRoot() + "/solutions" : a.shaders.empty() ? projectRoot() + "/labs" : a.shaders;
+    std::string dir = a.solution          ? projectRoot() + "/solutions"
+                      : a.shaders.empty() ? projectRoot() + "/labs"
+                                          : a.shaders;
     if (!a.report.empty()) a.options.reportDir = a.report;
     GradeResult r = gradeSubmission(dir, a.options);
     if (!a.report.empty()) {
@@ -37,8 +40,10 @@ static int grade(GradeArgs& a) {
         std::fprintf(stderr, "report: %s/index.html\n", a.report.c_str());
     }
     std::string text = a.format == "text" ? formatText(r, !a.out.size() && isatty(1)) : formatResult(r, a.format);
-    if (a.out.empty()) std::fputs(text.c_str(), stdout);
-    else writeFileAtomic(a.out, text);
+    if (a.out.empty())
+        std::fputs(text.c_str(), stdout);
+    else
+        writeFileAtomic(a.out, text);
     return 0;  // a low score is not an error: the verdicts say it
 }
 
@@ -65,7 +70,8 @@ static int mutants(const GradeOptions& options) {
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
             total++;
             if (!failed.empty()) caught++;
-            std::printf("  %-12s %-32s %s", lab.id.c_str(), m.name.c_str(), failed.empty() ? "NOT CAUGHT\n" : "caught by");
+            std::printf("  %-12s %-32s %s", lab.id.c_str(), m.name.c_str(),
+                        failed.empty() ? "NOT CAUGHT\n" : "caught by");
             for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
             if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
         }
@@ -75,18 +81,47 @@ static int mutants(const GradeOptions& options) {
     return caught == total && solutionPasses ? 0 : 1;
 }
 
+// The task index: per task, where its parts are; non-zero when one is missing.
+static int tasks(const std::vector<std::string>& labs) {
+    int problems = 0;
+    for (const Lab& lab : allLabs()) {
+        if (!labs.empty() && std::find_if(labs.begin(), labs.end(),
+                                          [&](const std::string& l) { return &findLab(l) == &lab; }) == labs.end())
+            continue;
+        std::printf("%s: %s\n", lab.id.c_str(), lab.title.c_str());
+        auto join = [](const std::vector<std::string>& v) {
+            std::string s;
+            for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+            return s.empty() ? std::string("none") : s;
+        };
+        for (const Task& t : taskIndex(lab)) {
+            std::printf("  %s  %s  %s:%d\n", t.id.c_str(), t.function.c_str(), t.file.c_str(), t.line);
+            std::printf("        handout   %s:%d  %s\n", t.handout.c_str(), t.handoutLine, t.section.c_str());
+            std::printf("        suite     %s\n", t.suite.empty() ? "none (graded by images)" : t.suite.c_str());
+            std::printf("        tests     %s\n", join(t.tests).c_str());
+            std::printf("        goldens   %s\n", join(t.goldens).c_str());
+            std::printf("        mistakes  %s\n", join(t.mistakes).c_str());
+        }
+        for (const std::string& p : taskIndexProblems(lab)) std::printf("  MISSING: %s\n", p.c_str()), problems++;
+    }
+    return problems ? 1 : 0;
+}
+
 void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     auto g = std::make_shared<GradeArgs>();
     CLI::App* grade = app.add_subcommand("grade", "Grade a submission (default: your own labs/ folder)");
-    grade->add_option("--shaders", g->shaders, "The submission's folder (holds 01-filters/..., or labs/..., or the files)");
+    grade->add_option("--shaders", g->shaders,
+                      "The submission's folder (holds 01-filters/..., or labs/..., or the files)");
     grade->add_flag("--solution", g->solution, "Grade solutions/ (must score full marks)");
-    grade->add_option("--format", g->format, "Output format")->check(CLI::IsMember({"text", "json", "junit", "gradescope"}));
+    grade->add_option("--format", g->format, "Output format")
+        ->check(CLI::IsMember({"text", "json", "junit", "gradescope"}));
     grade->add_option("-o,--out", g->out, "Write the result to this file (atomically) instead of stdout");
     grade->add_option("--report", g->report, "Write an HTML report with images into this folder");
     grade->add_option("--lab", g->options.labs, "Grade only this lab (repeatable)");
     grade->add_option("--memory-limit", g->options.memoryLimitMiB, "Address space per grading worker, MiB")
         ->check(CLI::Range(64.0, 65536.0));
-    grade->add_option("--backend", g->options.backend, "Headless backend")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    grade->add_option("--backend", g->options.backend, "Headless backend")
+        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     grade->get_option("--solution")->excludes("--shaders");
     verbs.add(grade, [g] { return texmap::grade(*g); });
 
@@ -122,13 +157,20 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     });
 
     auto out = std::make_shared<std::string>();
-    CLI::App* ex = app.add_subcommand("export-student", "Write the repository students receive (no solutions, no hidden tests)");
+    CLI::App* ex =
+        app.add_subcommand("export-student", "Write the repository students receive (no solutions, no hidden tests)");
     ex->add_option("outdir", *out, "An empty or new folder outside this repository")->required();
     verbs.add(ex, [out] {
         ExportSummary s = exportStudent(*out);
         std::printf("%s: %d files, %d hidden tests left out\n", out->c_str(), s.files, s.hiddenTests);
         return 0;
     });
+
+    auto taskLabs = std::make_shared<std::vector<std::string>>();
+    CLI::App* ta =
+        app.add_subcommand("tasks", "List each task: its function, handout section, tests, goldens, mistakes");
+    ta->add_option("lab", *taskLabs, "Only these labs");
+    verbs.add(ta, [taskLabs] { return tasks(*taskLabs); });
 
     auto mo = std::make_shared<GradeOptions>();
     CLI::App* mu = app.add_subcommand("mutants", "Grade every known mistake: each must fail a test (mutation score)");

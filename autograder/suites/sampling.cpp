@@ -1,9 +1,9 @@
-#include "filters_reference.h"
+#include "sampling.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace texmap::reference {
+namespace texmap::sampling {
 
 long floorMod(long i, long n) {
     long m = i % n;
@@ -12,24 +12,31 @@ long floorMod(long i, long n) {
 
 long wrapIndex(long i, long size, int mode) {
     switch (mode) {
-        case kRepeat: return floorMod(i, size);
+        case kRepeat:
+            return floorMod(i, size);
         case kMirroredRepeat: {
             long m = floorMod(i, 2 * size) - size;
             return (size - 1) - (m >= 0 ? m : -(1 + m));
         }
-        case kClampToBorder: return i < 0 || i >= size ? -1 : i;
-        default: return std::clamp(i, 0L, size - 1);
+        case kClampToBorder:
+            return i < 0 || i >= size ? -1 : i;
+        default:
+            return std::clamp(i, 0L, size - 1);
     }
 }
 
-int levelWidth(int size0, int level) { return std::max(1, size0 >> level); }
+int levelWidth(int size0, int level) {
+    return std::max(1, size0 >> level);
+}
 
 glm::dvec4 texelCode(long i, long j, int level, int w, int h) {
     int wl = levelWidth(w, level), hl = levelWidth(h, level);
     return {(double(i) + 0.5) / wl, (double(j) + 0.5) / hl, level / 16.0, 1.0};
 }
 
-int CodeTexture::lastLevel() const { return int(std::floor(std::log2(double(std::max(width, height))))); }
+int CodeTexture::lastLevel() const {
+    return int(std::floor(std::log2(double(std::max(width, height)))));
+}
 
 static glm::dvec4 fetch(const CodeTexture& t, long i, long j, int level, glm::ivec2 wrap) {
     int wl = levelWidth(t.width, level), hl = levelWidth(t.height, level);
@@ -47,8 +54,10 @@ glm::dvec4 bilinear(const CodeTexture& t, glm::dvec2 uv, int level, glm::ivec2 w
     double a = uv.x * levelWidth(t.width, level) - 0.5, b = uv.y * levelWidth(t.height, level) - 0.5;
     long i0 = long(std::floor(a)), j0 = long(std::floor(b));
     double alpha = a - std::floor(a), beta = b - std::floor(b);
-    return (1 - alpha) * (1 - beta) * fetch(t, i0, j0, level, wrap) + alpha * (1 - beta) * fetch(t, i0 + 1, j0, level, wrap) +
-           (1 - alpha) * beta * fetch(t, i0, j0 + 1, level, wrap) + alpha * beta * fetch(t, i0 + 1, j0 + 1, level, wrap);
+    return (1 - alpha) * (1 - beta) * fetch(t, i0, j0, level, wrap) +
+           alpha * (1 - beta) * fetch(t, i0 + 1, j0, level, wrap) +
+           (1 - alpha) * beta * fetch(t, i0, j0 + 1, level, wrap) +
+           alpha * beta * fetch(t, i0 + 1, j0 + 1, level, wrap);
 }
 
 double levelOfDetail(glm::dvec2 dx, glm::dvec2 dy, glm::ivec2 size, double bias) {
@@ -64,4 +73,4 @@ glm::dvec4 trilinear(const CodeTexture& t, glm::dvec2 uv, double lambda, int las
     return glm::mix(bilinear(t, uv, lower, wrap), bilinear(t, uv, upper, wrap), d - lower);
 }
 
-}  // namespace texmap::reference
+}  // namespace texmap::sampling

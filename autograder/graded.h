@@ -1,0 +1,41 @@
+// graded.h: one graded render. For a lab and a scene (and a step) this is
+// the one place that says which scene file it is, the step it renders at,
+// the format the grader compares in, where its golden image is and how
+// strictly it is compared. `render`, `run`, `goldens`, the grader and the
+// benchmarks all ask here.
+#pragma once
+#include <OpenImageIO/imagebuf.h>
+
+#include <string>
+
+#include "lab.h"
+#include "plan.h"
+#include "program.h"
+#include "scene.h"
+
+namespace texmap {
+
+struct GradedRender {
+    std::string name;  // the scene's name in the lab's scenes/
+    std::string scenePath, goldenPath;
+    Scene scene;
+    int step = 0;
+    // Float, so NaN and Inf survive to be counted; golden PNGs are 8 bits.
+    ColorFormat format = ColorFormat::RGBA32F;
+    TestSpec test;  // the plan's entry (image tolerances); kind is empty when the plan has none
+    bool graded() const { return !test.kind.empty(); }
+};
+
+GradedRender gradedRender(const Lab& lab, const TestSpec& test);
+// For a scene name (or path) and an optional step: the plan's entry that
+// renders that scene at that step, if there is one.
+GradedRender gradedRender(const Lab& lab, const std::string& scene, int step = 0);
+// The golden image for a scene at a step, "" when no plan entry makes one.
+std::string goldenFor(const Lab& lab, const std::string& scene, int step);
+// "plane.png", or "plane@5.png" for an entry that names its step.
+std::string goldenFile(const TestSpec& test);
+std::string goldenPath(const std::string& lab, const TestSpec& test);
+// Renders in the grader's format.
+OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, Program& program);
+
+}  // namespace texmap

@@ -1,0 +1,26 @@
+// probe.h: the shader that runs one function suite's cases.
+//
+// The probe is generated from the suite's signature: a main that reads case
+// i's inputs from a float texture (case i at pixel (i % 64, i / 64), its
+// floats in texels i % 64 * slots + k of row i / 64), calls the student's
+// function once and writes its outputs, four floats per draw. It is compiled
+// after the lab's library files and the student's files, so it sees exactly
+// what the lab's own main shader sees.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "functions.h"
+#include "lab.h"
+
+namespace texmap {
+
+std::string probeSource(const FunctionSuite& suite);
+// The probe with the student files from `shaderDir`; `extra` files come
+// after them (a test's own function under the same signature).
+Program compileProbe(const Lab& lab, const FunctionSuite& suite, const std::string& shaderDir,
+                     const std::vector<ShaderFile>& extra = {});
+// Draws one pixel per case and returns each case's outputs.
+std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases);
+
+}  // namespace texmap

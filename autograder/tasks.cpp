@@ -1,0 +1,126 @@
+#include "tasks.h"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "files.h"
+#include "functions.h"
+#include "graded.h"
+#include "mistakes.h"
+#include "plan.h"
+
+namespace texmap {
+
+namespace fs = std::filesystem;
+
+bool isTaskId(const std::string& id) {
+    return std::regex_match(id, std::regex("L[0-9]+\\.[0-9]+"));
+}
+
+static std::string relative(const std::string& path) {
+    return fs::relative(path, projectRoot()).string();
+}
+
+// The stub's tags: the first `TODO(Lx.y)` of each id, and the function
+// defined after it.
+static void readStubs(const Lab& lab, std::vector<Task>& tasks) {
+    const std::regex tag("TODO\\((L[0-9]+\\.[0-9]+)\\)"), definition("^\\w+\\s+(\\w+)\\s*\\(");
+    for (const std::string& file : lab.studentFiles) {
+        std::string path = lab.folder() + "/" + file;
+        std::ifstream in(path);
+        Task* open = nullptr;
+        int n = 0;
+        for (std::string line; std::getline(in, line);) {
+            ++n;
+            std::smatch m;
+            if (std::regex_search(line, m, tag)) {
+                bool known = false;
+                for (const Task& t : tasks) known |= t.id == m[1];
+                if (!known)
+                    tasks.push_back(Task{m[1], "", relative(path), 0, "", "", 0, {}, {}, {}, ""}), open = &tasks.back();
+            } else if (open && std::regex_search(line, m, definition)) {
+                open->function = m[1], open->line = n, open = nullptr;
+            }
+        }
+    }
+}
+
+static Task* find(std::vector<Task>& tasks, const std::string& id) {
+    for (Task& t : tasks)
+        if (t.id == id) return &t;
+    return nullptr;
+}
+
+static std::string handoutPath(const Lab& lab) {
+    return projectRoot() + "/docs/labs/" + lab.id + ".md";
+}
+
+std::vector<Task> taskIndex(const Lab& lab) {
+    std::vector<Task> tasks;
+    readStubs(lab, tasks);
+    std::ifstream handout(handoutPath(lab));
+    const std::regex heading("^#+\\s+(.*TODO\\((L[0-9]+\\.[0-9]+)\\).*)$");
+    int n = 0;
+    for (std::string line; std::getline(handout, line);) {
+        ++n;
+        std::smatch m;
+        if (std::regex_match(line, m, heading))
+            if (Task* t = find(tasks, m[2]); t && t->section.empty())
+                t->handout = relative(handoutPath(lab)), t->section = m[1], t->handoutLine = n;
+    }
+    if (fs::exists(planPath(projectRoot(), lab.id)))
+        for (const TestSpec& s : loadPlan(planPath(projectRoot(), lab.id)).tests)
+            if (Task* t = find(tasks, s.task)) {
+                t->tests.push_back(s.id());
+                if (s.kind == "image") t->goldens.push_back(relative(goldenPath(lab.id, s)));
+            }
+    for (const Mistake& m : loadMistakes(lab))
+        if (Task* t = find(tasks, m.task)) t->mistakes.push_back(m.name);
+    for (const FunctionSuite* s : functionSuites(lab.id))
+        if (Task* t = find(tasks, s->task)) t->suite = s->signature;
+    return tasks;
+}
+
+std::vector<std::string> taskIndexProblems(const Lab& lab) {
+    std::vector<std::string> problems;
+    std::vector<Task> tasks = taskIndex(lab);
+    auto known = [&](const std::string& id) { return find(tasks, id) != nullptr; };
+    if (tasks.empty()) problems.push_back(lab.id + ": no TODO(Lx.y) tag in the student files");
+    for (const Task& t : tasks) {
+        std::string who = lab.id + " " + t.id + " (" + (t.function.empty() ? "?" : t.function) + ")";
+        if (t.function.empty()) problems.push_back(who + ": no function follows the tag in " + t.file);
+        if (t.section.empty())
+            problems.push_back(who + ": no heading with TODO(" + t.id + ") in " + relative(handoutPath(lab)));
+        if (t.tests.empty()) problems.push_back(who + ": no plan entry names it");
+        if (t.mistakes.empty()) problems.push_back(who + ": no known mistake names it");
+        bool functionTest = false;
+        for (const std::string& id : t.tests) functionTest |= id.rfind("function:", 0) == 0;
+        if (functionTest && t.suite.empty()) problems.push_back(who + ": a function test but no suite for it");
+    }
+    if (fs::exists(planPath(projectRoot(), lab.id)))
+        for (const TestSpec& s : loadPlan(planPath(projectRoot(), lab.id)).tests) {
+            std::string at = relative(planPath(projectRoot(), lab.id)) + ":" + std::to_string(s.line) + ": " + s.id();
+            if (s.task.empty())
+                problems.push_back(at + " names no task");
+            else if (!known(s.task))
+                problems.push_back(at + " names " + s.task + ", which no stub tags");
+            if (s.kind == "function") {
+                const FunctionSuite* suite = findFunctionSuite(lab.id, s.name);
+                if (suite && suite->task != s.task)
+                    problems.push_back(at + " says " + s.task + " but its suite says " + suite->task);
+            }
+        }
+    for (const Mistake& m : loadMistakes(lab))
+        if (!known(m.task)) problems.push_back(relative(m.path) + ": task " + m.task + " is tagged by no stub");
+    for (const FunctionSuite* s : functionSuites(lab.id)) {
+        const Task* t = find(tasks, s->task);
+        if (!t)
+            problems.push_back(lab.id + " suite " + s->name() + ": task " + s->task + " is tagged by no stub");
+        else if (t->function != s->name())
+            problems.push_back(lab.id + " suite " + s->name() + " says " + s->task + ", which tags " + t->function);
+    }
+    return problems;
+}
+
+}  // namespace texmap

@@ -1,0 +1,16 @@
+// files.h: reading, writing and hashing files, with errors that name the
+// file. Writing is atomic (a temporary beside the target, then a rename), so
+// a reader never sees half a file and a failed write leaves the old one.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace texmap {
+
+std::string readTextFile(const std::string& path, size_t maxBytes = 1 << 20);
+void writeFileAtomic(const std::string& path, const std::string& text);
+// FNV-1a, 64 bits, as 16 hex digits: a content key, not a secure hash.
+std::string hashBytes(const std::string& bytes, const std::string& seed = "");
+std::string hashFiles(const std::vector<std::string>& paths);  // names and contents
+
+}  // namespace texmap
