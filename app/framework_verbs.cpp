@@ -53,7 +53,9 @@ static int render(const RenderOptions& o) {
     const Scene& scene = g.scene;
     const int step = g.step;
     auto context = createHeadless(parseBackend(o.backend));
-    Program program = loadProgram(lab->programFiles(shaderDir(*lab, o.solution, o.shaders)));
+    std::string dir = shaderDir(*lab, o.solution, o.shaders);
+    checkStudentFiles(*lab, dir);
+    Program program = loadProgram(lab->programFiles(dir));
     OIIO::ImageBuf image = renderScene(scene, *lab, program, step);  // in the scene's own format
     long bad = scene.format == ColorFormat::RGBA32F ? countNonFinite(image) : 0;
     saveImage(image, o.out);

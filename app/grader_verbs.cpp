@@ -49,7 +49,8 @@ static int grade(GradeArgs& a) {
 
 // Every known mistake must fail at least one test; the solution must pass all.
 static int mutants(const GradeOptions& options) {
-    int caught = 0, total = 0;
+    int caught = 0, total = 0, namedFirst = 0;
+    std::vector<std::string> unnamed;
     GradeResult solution = gradeSubmission(projectRoot() + "/solutions", options);
     bool solutionPasses = std::all_of(solution.tests.begin(), solution.tests.end(),
                                       [](const TestResult& t) { return t.verdict == Verdict::Pass; });
@@ -70,15 +71,47 @@ static int mutants(const GradeOptions& options) {
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
             total++;
             if (!failed.empty()) caught++;
+            // The report's first hint must be the one that names this mistake.
+            std::string text = formatText(r, false);
+            size_t fix = text.find("What to fix:");
+            size_t hint = text.find("hint", fix == std::string::npos ? 0 : fix);
+            size_t named = text.find("known mistake (" + m.name + ")", fix == std::string::npos ? 0 : fix);
+            bool firstNames = named != std::string::npos && named < hint;
+            namedFirst += firstNames;
+            if (!firstNames) unnamed.push_back(lab.id + "/" + m.name);
             std::printf("  %-12s %-32s %s", lab.id.c_str(), m.name.c_str(),
                         failed.empty() ? "NOT CAUGHT\n" : "caught by");
             for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
             if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
         }
     }
+    // The mirror image: every correct variant must keep every point.
+    int accepted = 0, variants = 0;
+    for (const TestPlan& plan : loadPlans(projectRoot())) {
+        const Lab& lab = findLab(plan.lab);
+        for (const Mistake& v : loadVariants(lab)) {
+            fs::remove_all(tmp);
+            writeMistake(lab, v, shaderDir(lab, true, ""), (tmp / lab.id).string());
+            GradeOptions o = options;
+            o.labs = {lab.id};
+            GradeResult r = gradeSubmission(tmp.string(), o);
+            variants++;
+            bool full = r.score() == r.maxScore();
+            accepted += full;
+            std::printf("  %-12s %-32s %s", lab.id.c_str(), v.name.c_str(), full ? "full marks\n" : "LOSES POINTS in");
+            if (!full)
+                for (const auto& t : r.tests)
+                    if (t.score < t.maxScore) std::printf(" %s", t.id.c_str());
+            if (!full) std::printf("\n");
+        }
+    }
     fs::remove_all(tmp);
     std::printf("mutation score: %d/%d known mistakes caught\n", caught, total);
-    return caught == total && solutionPasses ? 0 : 1;
+    std::printf("correct variants: %d/%d keep full marks\n", accepted, variants);
+    std::printf("first hint names the mistake: %d/%d", namedFirst, total);
+    for (const std::string& u : unnamed) std::printf(" (not: %s)", u.c_str());
+    std::printf("\n");
+    return caught == total && accepted == variants && namedFirst == total && solutionPasses ? 0 : 1;
 }
 
 // The task index: per task, where its parts are; non-zero when one is missing.
@@ -173,7 +206,9 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     verbs.add(ta, [taskLabs] { return tasks(*taskLabs); });
 
     auto mo = std::make_shared<GradeOptions>();
-    CLI::App* mu = app.add_subcommand("mutants", "Grade every known mistake: each must fail a test (mutation score)");
+    CLI::App* mu = app.add_subcommand(
+        "mutants",
+        "Grade every known mistake (each must fail a test) and every correct variant (each must keep full marks)");
     verbs.add(mu, [mo] { return mutants(*mo); });
 }
 

@@ -61,8 +61,8 @@ ExportSummary exportStudent(const std::string& outDir) {
     for (const auto& e : fs::directory_iterator(root / "autograder/plans"))
         plans[e.path().filename().string()] = publicPlan(e.path().string(), summary.hiddenTests, hiddenGoldens);
     // The grader's own tests need solutions/ and would only fail there.
-    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/tests",
-                                            "out"};
+    const std::set<std::string> leaveOut = {
+        ".git", "build", "solutions", "autograder/mistakes", "autograder/variants", "autograder/tests", "out"};
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
         fs::path rel = fs::relative(it->path(), root);
         if (leaveOut.count(rel.string()) || it->is_symlink()) {

@@ -65,9 +65,15 @@ std::string formatText(const GradeResult& r, bool color) {
     for (const auto& [lab, s] : perLab) out += lab + ": " + fixed(s.first) + " / " + fixed(s.second) + "\n";
     out +=
         paint("total: " + fixed(r.score()) + " / " + fixed(r.maxScore()), "1") + "  (" + fixed(r.seconds, 1) + " s)\n";
+    // The most specific first: tests that name a known mistake, then the rest.
+    std::vector<const TestResult*> order;
+    for (const auto& t : r.tests)
+        if (t.verdict != Verdict::Pass && t.metrics.contains("mistake")) order.push_back(&t);
+    for (const auto& t : r.tests)
+        if (t.verdict != Verdict::Pass && !t.metrics.contains("mistake")) order.push_back(&t);
     bool first = true;
-    for (const auto& t : r.tests) {
-        if (t.verdict == Verdict::Pass) continue;
+    for (const TestResult* p : order) {
+        const TestResult& t = *p;
         if (first) out += "\nWhat to fix:\n", first = false;
         out += "\n" + paint(t.lab + " " + t.id + " [" + verdictName(t.verdict) + "]", "1") + "\n  " + t.output + "\n";
     }

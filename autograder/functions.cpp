@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <set>
 
 #include "error.h"
 
@@ -18,6 +20,24 @@ bool registerFunctionSuite(FunctionSuite suite) {
     for (const GlslParam& p : suite.parsed.params) samplerInput |= p.type == GlslType::Sampler2D;
     if (samplerInput && suite.samplers.empty())
         throw Error("function suite " + suite.parsed.name + ": a sampler2D input needs the samplers it chooses among");
+    // The same inputs twice would count one mistake twice.
+    auto cases = std::move(suite.cases);
+    suite.cases = [cases] {
+        std::vector<FunctionCase> all = cases(), unique;
+        std::set<std::vector<uint32_t>> seen;  // the floats' bits, as the probe gets them (NaN too)
+        for (FunctionCase& c : all) {
+            std::vector<uint32_t> key;
+            for (const Value& v : c.in)
+                for (double x : v.v) {
+                    float f = float(x);
+                    uint32_t bits;
+                    std::memcpy(&bits, &f, sizeof bits);
+                    key.push_back(bits);
+                }
+            if (seen.insert(key).second) unique.push_back(std::move(c));
+        }
+        return unique;
+    };
     suites().push_back(std::move(suite));
     return true;
 }
@@ -77,12 +97,14 @@ long FunctionCheck::firstWrong() const {
 
 // The largest difference of a case's outputs from what it expects; NaN and
 // infinity count as infinitely far.
-static double caseError(const Outputs& got, const Outputs& want, bool& finite) {
+static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods, bool& finite) {
     double worst = 0;
     finite = true;
     for (size_t k = 0; k < want.size() && k < got.size(); ++k) {
         if (!std::isfinite(got[k])) finite = false;
-        worst = std::max(worst, std::fabs(got[k] - want[k]));
+        double d = std::fabs(got[k] - want[k]), p = k < periods.size() ? periods[k] : 0;
+        if (p > 0) d = got[k] < 0 || got[k] >= p ? INFINITY : std::min(std::fmod(d, p), p - std::fmod(d, p));
+        worst = std::max(worst, d);
     }
     return finite ? worst : INFINITY;
 }
@@ -92,9 +114,11 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
     FunctionCheck check;
     check.total = long(cases.size());
     check.caseWrong.assign(cases.size(), false);
+    check.caseError.assign(cases.size(), 0);
     for (size_t i = 0; i < cases.size(); ++i) {
         bool finite;
-        double error = caseError(outputs[i], suite.flatten(cases[i].expected), finite);
+        double error = caseError(outputs[i], suite.flatten(cases[i].expected), suite.periods, finite);
+        check.caseError[i] = error;
         if (!finite) check.nonFinite++;
         check.maxError = std::max(check.maxError, error);
         if (!(error <= tolerance + cases[i].tolerance)) check.caseWrong[i] = true, check.wrong++;
@@ -102,13 +126,68 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
     return check;
 }
 
+std::string caseLine(const FunctionSuite& suite, const FunctionCase& c, const Outputs& got) {
+    return c.call + " returned " + suite.showOutputs(got) + ", expected " +
+           suite.showOutputs(suite.flatten(c.expected));
+}
+
+// How large a case's inputs are, for "the simplest failing case".
+static double inputSize(const FunctionCase& c) {
+    double size = 0;
+    for (const Value& v : c.in)
+        for (double x : v.v) size += std::isfinite(x) ? std::fabs(x) : 1e30;
+    return size;
+}
+
+FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase>& cases, const FunctionCheck& check) {
+    FunctionScore score;
+    std::vector<CaseGroup> groups = spec.groups;
+    if (groups.empty()) groups.push_back(CaseGroup{"all cases", 1, false, "", 0});
+    for (const CaseGroup& g : groups) {
+        GroupResult r;
+        r.name = g.name, r.hint = g.hint, r.stiff = g.stiff, r.share = g.share;
+        score.groups.push_back(r);
+    }
+    for (size_t i = 0; i < cases.size(); ++i) {
+        GroupResult* g = nullptr;
+        for (GroupResult& r : score.groups)
+            if (spec.groups.empty() || r.name == cases[i].group) g = &r;
+        if (!g) {
+            score.problem = "the case " + cases[i].call + " is in group '" + cases[i].group +
+                            "', which the plan does not list for " + spec.name;
+            return score;
+        }
+        g->total++;
+        if (!check.caseWrong[i]) continue;
+        g->wrong++;
+        if (g->simplest < 0 || inputSize(cases[i]) < inputSize(cases[size_t(g->simplest)])) g->simplest = long(i);
+        if (g->worst < 0 || check.caseError[i] > check.caseError[size_t(g->worst)]) g->worst = long(i);
+    }
+    double sum = 0;
+    for (GroupResult& g : score.groups) {
+        if (g.total == 0) {
+            score.problem = "the plan's group '" + g.name + "' of " + spec.name + " has no cases";
+            return score;
+        }
+        double right = double(g.total - g.wrong) / double(g.total);
+        if (g.wrong == 0)
+            g.earned = g.share;
+        else if (g.stiff)
+            g.earned = 0;
+        else
+            g.earned = std::max(0.0, (right - spec.partialFrom) / (1 - spec.partialFrom)) *
+                       std::max(0.0, g.share - spec.failCost);
+        sum += g.earned;
+    }
+    score.points = std::floor(spec.points * sum * 100 + 1e-9) / 100;
+    return score;
+}
+
 std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
                                         const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit) {
     std::vector<std::string> lines;
     for (size_t i = 0; i < cases.size() && int(lines.size()) < limit; ++i)
-        if (check.caseWrong[i])
-            lines.push_back(cases[i].call + " returned " + suite.showOutputs(outputs[i]) + ", expected " +
-                            suite.showOutputs(suite.flatten(cases[i].expected)));
+        if (check.caseWrong[i]) lines.push_back(caseLine(suite, cases[i], outputs[i]));
     return lines;
 }
 

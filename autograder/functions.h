@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "format.h"
+#include "plan.h"
 #include "program.h"
 #include "signature.h"
 
@@ -44,6 +45,10 @@ struct FunctionSuite {
     std::function<std::shared_ptr<void>(Program&)> bind;
     // How one case's outputs read in a message; empty: by type (showOutputs).
     std::function<std::string(const Outputs&)> show;
+    // Per output float, the period of an angle-like output (0: none): such an
+    // output must lie in [0, period) and is compared the short way round, so
+    // u = 0 and u = 0.99999 are a hair apart, as they are on the sphere.
+    std::vector<double> periods;
     // GLSL defining the signature's function in terms of the student's, for
     // a function tested as the lab uses it (a matrix applied to a point).
     std::string adapter;
@@ -65,15 +70,36 @@ std::string checkCaseShapes(const FunctionSuite& suite, const std::vector<Functi
 
 struct FunctionCheck {
     long wrong = 0, total = 0, nonFinite = 0;
-    double maxError = 0;          // over all cases, NaN counted as infinite
-    std::vector<bool> caseWrong;  // per case
-    long firstWrong() const;      // -1 when none
+    double maxError = 0;            // over all cases, NaN counted as infinite
+    std::vector<bool> caseWrong;    // per case
+    std::vector<double> caseError;  // per case: the largest difference, infinite for NaN
+    long firstWrong() const;        // -1 when none
 };
 FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
                            const std::vector<Outputs>& outputs, double tolerance);
+// One group of a function test's cases, as graded (plan.h's CaseGroup).
+struct GroupResult {
+    std::string name, hint;
+    bool stiff = false;
+    long total = 0, wrong = 0;
+    double share = 0, earned = 0;    // of the test's points
+    long simplest = -1, worst = -1;  // wrong cases: smallest inputs, largest error
+};
+struct FunctionScore {
+    double points = 0;                // to the hundredth, rounded down
+    std::vector<GroupResult> groups;  // in the plan's order
+    std::string problem;              // a case in a group the plan does not list: the grader's bug
+};
+// The test's points from its groups: a group with every case right earns its
+// share; a stiff group with a wrong case earns nothing; another failing group
+// earns its share less spec.failCost, scaled by how far its share of right
+// cases is above spec.partialFrom.
+FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase>& cases, const FunctionCheck& check);
+
 // "CALL returned X, expected Y" for up to `limit` wrong cases.
 std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
                                         const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit);
+std::string caseLine(const FunctionSuite& suite, const FunctionCase& c, const Outputs& got);
 
 // A known mistake's outputs on its first wrong cases (at most 32):
 // [[case index, [output floats]], ...], NaN and infinity as null.

@@ -17,6 +17,7 @@
 #include "mistakes.h"
 #include "probe.h"
 #include "renderer.h"
+#include "source_checks.h"
 #include "submission.h"
 
 namespace texmap {
@@ -38,7 +39,7 @@ std::string shaderHash(const Lab& lab, const std::string& shaderDir) {
     return hashFiles(files);
 }
 
-static std::string manifestPath(const std::string& lab) {
+std::string manifestPath(const std::string& lab) {
     return projectRoot() + "/autograder/golden/" + lab + "/manifest.json";
 }
 
@@ -108,6 +109,7 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
             count++;
         }
         manifest["mistakes_hash"] = mistakesHash(lab);
+        manifest["stubs"] = recordStubs(lab);
         writeMistakeSignatures(lab, plan, count);
         writeFileAtomic(manifestPath(lab.id), manifest.dump(2) + "\n");
     }
@@ -128,6 +130,9 @@ std::vector<std::string> staleGoldens() {
         std::string solution = shaderDir(lab, true, "");
         if (fs::is_directory(solution) && manifest.value("shader_hash", "") != shaderHash(lab, solution))
             stale.push_back(lab.id + ": shaders changed since the goldens were made");
+        // Where solutions/ is, labs/ holds the shipped stubs (not a student's work).
+        if (fs::is_directory(solution) && manifest.value("stubs", nlohmann::json()) != recordStubs(lab))
+            stale.push_back(lab.id + ": the stubs changed since their bodies were recorded");
         if (fs::is_directory(projectRoot() + "/autograder/mistakes/" + lab.id) &&
             manifest.value("mistakes_hash", "") != mistakesHash(lab))
             stale.push_back(lab.id + ": known mistakes changed since their signatures were made");

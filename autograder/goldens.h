@@ -14,6 +14,8 @@ namespace texmap {
 std::string sceneHash(const std::string& scenePath);                   // the scene file and the image files it names
 std::string shaderHash(const Lab& lab, const std::string& shaderDir);  // every file of the lab's program
 
+std::string manifestPath(const std::string& lab);  // autograder/golden/<lab>/manifest.json
+
 // Renders the goldens of every plan (or of `labs` only); returns how many.
 int makeGoldens(const std::string& backend, const std::vector<std::string>& labs);
 // One line per golden that is missing or was made from other files than

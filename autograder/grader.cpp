@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "error.h"
 #include "submission.h"
@@ -18,7 +19,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* kVerdicts[] = {"pass", "fail", "compile-error", "timeout", "crash", "missing"};
+const char* kVerdicts[] = {"pass", "fail", "compile-error", "timeout", "crash", "missing", "refused"};
 
 // Reads JSON lines from a worker, each within its deadline.
 class WorkerPipe {
@@ -142,6 +143,29 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
     }
 }
 
+// A test that fails while another function it uses fails its own test says
+// so, instead of its general hints: those are about another mistake.
+void pointAtFailingFunctions(const TestPlan& plan, std::vector<TestResult>& tests, size_t first) {
+    if (tests.size() - first != plan.tests.size()) return;  // not one result per entry
+    std::map<std::string, std::string> failing;             // task -> function
+    for (size_t j = 0; j < plan.tests.size(); ++j)
+        if (plan.tests[j].kind == "function" && tests[first + j].verdict == Verdict::Fail)
+            failing[plan.tests[j].task] = plan.tests[j].name;
+    for (size_t j = 0; j < plan.tests.size(); ++j) {
+        TestResult& t = tests[first + j];
+        if (t.verdict != Verdict::Fail || t.metrics.contains("mistake")) continue;
+        for (const std::string& task : plan.tests[j].uses) {
+            if (!failing.count(task) || task == plan.tests[j].task) continue;
+            for (const char* general : {"\n  hint: ", "\n    general hint: ", "\n  general hint: "})
+                for (size_t hint; (hint = t.output.find(general)) != std::string::npos;)
+                    t.output.erase(hint, t.output.find('\n', hint + 1) - hint);
+            t.output +=
+                "\n  hint: " + failing[task] + " (" + task + ") fails its own test: fix it first, this test uses it";
+            break;
+        }
+    }
+}
+
 }  // namespace
 
 const char* verdictName(Verdict v) {
@@ -149,7 +173,7 @@ const char* verdictName(Verdict v) {
 }
 
 Verdict parseVerdict(const std::string& name) {
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < 7; ++i)
         if (name == kVerdicts[i]) return Verdict(i);
     throw Error("unknown verdict '" + name + "'");
 }
@@ -230,6 +254,14 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
     result.submission = dir, result.hash = sub.hash, result.ignored = sub.ignored, result.notes = sub.notes;
     try {
         for (size_t i = 0; i < labs.size(); ++i) {
+            auto refused = sub.refused.find(labs[i]->id);
+            if (refused != sub.refused.end()) {
+                std::string why;
+                for (const auto& f : refused->second) why += (why.empty() ? "" : "; ") + f;
+                for (const TestSpec& s : chosen[i]->tests)
+                    result.tests.push_back(blank(*labs[i], s, Verdict::Refused, "refused: " + why));
+                continue;
+            }
             auto missing = sub.missing.find(labs[i]->id);
             if (missing != sub.missing.end()) {
                 std::string files;
@@ -242,6 +274,7 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
             }
             size_t first = result.tests.size();
             gradeLab(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, result);
+            pointAtFailingFunctions(*chosen[i], result.tests, first);
             // Messages name the student's file as it is in the submission, not the private copy.
             for (size_t t = first; t < result.tests.size(); ++t)
                 for (size_t at; (at = result.tests[t].output.find(sub.staging + "/")) != std::string::npos;)

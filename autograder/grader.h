@@ -13,8 +13,9 @@
 
 namespace texmap {
 
-enum class Verdict { Pass, Fail, CompileError, Timeout, Crash, Missing };
-const char* verdictName(Verdict v);  // "pass", "fail", "compile-error", "timeout", "crash", "missing"
+enum class Verdict { Pass, Fail, CompileError, Timeout, Crash, Missing, Refused };
+// "pass", "fail", "compile-error", "timeout", "crash", "missing", "refused"
+const char* verdictName(Verdict v);
 Verdict parseVerdict(const std::string& name);
 
 struct TestResult {

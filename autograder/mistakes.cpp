@@ -17,18 +17,25 @@ namespace texmap {
 
 namespace fs = std::filesystem;
 
-static std::vector<std::string> mistakeFiles(const Lab& lab) {
+static std::vector<std::string> changeFiles(const Lab& lab, const std::string& kind) {
     std::vector<std::string> files;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/mistakes/" + lab.id, ec))
+    for (const auto& e : fs::directory_iterator(projectRoot() + "/autograder/" + kind + "/" + lab.id, ec))
         if (e.path().extension() == ".toml") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     return files;
 }
 
-std::vector<Mistake> loadMistakes(const Lab& lab) {
+static std::vector<std::string> mistakeFiles(const Lab& lab) {
+    return changeFiles(lab, "mistakes");
+}
+
+// Known mistakes (kind "mistakes", with a hint) and correct variants (kind
+// "variants", with a note saying why they are right) share one format.
+static std::vector<Mistake> loadChangeLists(const Lab& lab, const std::string& kind, const char* textKey) {
+    const std::string what = kind == "mistakes" ? "a known mistake" : "a variant";
     std::vector<Mistake> out;
-    for (const std::string& path : mistakeFiles(lab)) {
+    for (const std::string& path : changeFiles(lab, kind)) {
         toml::table t;
         try {
             t = toml::parse(readTextFile(path), path);
@@ -38,15 +45,14 @@ std::vector<Mistake> loadMistakes(const Lab& lab) {
         }
         Mistake m{fs::path(path).stem().string(),
                   path,
-                  t["hint"].value_or(std::string()),
+                  t[textKey].value_or(std::string()),
                   t["task"].value_or(std::string()),
                   {}};
-        if (!isTaskId(m.task))
-            throw Error(where(path) + "a known mistake needs task = \"L1.3\" (the task it belongs to)");
+        if (!isTaskId(m.task)) throw Error(where(path) + what + " needs task = \"L1.3\" (the task it belongs to)");
         while (!m.hint.empty() && std::isspace(static_cast<unsigned char>(m.hint.back()))) m.hint.pop_back();
-        if (m.hint.empty()) throw Error(where(path) + "a known mistake needs a hint");
+        if (m.hint.empty()) throw Error(where(path) + what + " needs a " + textKey);
         const toml::array* changes = t["change"].as_array();
-        if (!changes || changes->empty()) throw Error(where(path) + "a known mistake needs at least one [[change]]");
+        if (!changes || changes->empty()) throw Error(where(path) + what + " needs at least one [[change]]");
         for (const toml::node& n : *changes) {
             const toml::table* c = n.as_table();
             MistakeChange change{(*c)["file"].value_or(std::string()), (*c)["find"].value_or(std::string()),
@@ -60,6 +66,13 @@ std::vector<Mistake> loadMistakes(const Lab& lab) {
         out.push_back(m);
     }
     return out;
+}
+
+std::vector<Mistake> loadMistakes(const Lab& lab) {
+    return loadChangeLists(lab, "mistakes", "hint");
+}
+std::vector<Mistake> loadVariants(const Lab& lab) {
+    return loadChangeLists(lab, "variants", "note");
 }
 
 void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionDir, const std::string& outDir) {

@@ -35,6 +35,10 @@ struct Mistake {
 };
 
 std::vector<Mistake> loadMistakes(const Lab& lab);  // sorted by name; throws Error with file:line
+// Correct solutions written another way, autograder/variants/<lab>/<name>.toml,
+// in the same format with `note` (why it is right) for `hint`: each must
+// score full marks, the mirror image of a known mistake.
+std::vector<Mistake> loadVariants(const Lab& lab);
 // Writes the lab's student files from `solutionDir` with the mistake applied
 // into `outDir`. Throws Error naming the .toml line whose `find` text the
 // solution no longer holds exactly once.

@@ -8,6 +8,25 @@
 
 namespace texmap {
 
+// A function test's cases in one group (FunctionCase::group): what they
+// exercise, their share of the test's points, how they are credited and
+// what to tell a student whose cases there fail.
+struct CaseGroup {
+    std::string name;    // as the suite labels its cases: "negative i"
+    double share = 0;    // of the test's points; a plan's shares add up to 1
+    bool stiff = false;  // all or nothing
+    std::string hint;    // shown when this group fails
+    int line = 0;
+};
+
+// A rule of the lab (no hardware sampler in lab 1's samplers): `functions`
+// and everything they call must not call any of `forbid`.
+struct LabRule {
+    std::string name, why;
+    std::vector<std::string> functions, forbid;
+    int line = 0;
+};
+
 // Gradescope's names: visible, hidden, after_due_date, after_published.
 // "hidden" and "after_*" tests are left out of the student export.
 struct TestSpec {
@@ -22,7 +41,15 @@ struct TestSpec {
     double fail = 0.02, failPercent = 0.5, hardFail = 1.01;
     double tolerance = 0;  // function: allowed absolute error per component
     std::string hint;
-    std::string task;        // the task it checks, "L1.3" (tasks.h)
+    std::string task;  // the task it checks, "L1.3" (tasks.h)
+    // every task whose function this test runs: an image's step, or a function
+    // and what it calls (default: task)
+    std::vector<std::string> uses;
+    // function: the case groups; a group's partial credit starts above
+    // `partialFrom` of its cases right, and a failing group always costs at
+    // least `failCost` of the test (or all of its share, if smaller)
+    std::vector<CaseGroup> groups;
+    double partialFrom = 0.5, failCost = 0.15;
     int line = 0;            // in the plan file, for messages
     std::string id() const;  // "image:plane" or "function:wrapIndex"
     bool isPublic() const { return visibility == "visible"; }
@@ -31,6 +58,7 @@ struct TestSpec {
 struct TestPlan {
     std::string path, lab;
     std::vector<TestSpec> tests;
+    std::vector<LabRule> rules;
     double maxScore() const;
 };
 

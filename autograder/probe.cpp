@@ -11,7 +11,9 @@ namespace texmap {
 
 namespace {
 
-constexpr int kWidth = 64;     // cases per row of the target
+// Each case fills a whole 2x2 quad, so whatever the driver evaluates once per
+// quad (llvmpipe's textureSize(t, level), derivatives) sees that case alone.
+constexpr int kWidth = 32;     // cases per row: quads across the 64-pixel target
 constexpr int kInputUnit = 7;  // units 0..6 belong to the suite's textures
 int slots(int floats) {
     return std::max(1, (floats + 3) / 4);
@@ -111,7 +113,7 @@ std::string probeSource(const FunctionSuite& suite) {
     src += "uniform sampler2D probeInputs;\nuniform int probeSlot;\n";
     for (const std::string& name : suite.samplers) src += "uniform sampler2D " + name + ";\n";
     src += "out vec4 probeResult;\n";
-    src += "float probeIn(int k) {\n    ivec2 p = ivec2(gl_FragCoord.xy);\n";
+    src += "float probeIn(int k) {\n    ivec2 p = ivec2(gl_FragCoord.xy) / 2;\n";
     src += "    return texelFetch(probeInputs, ivec2(p.x * " + std::to_string(slots(inFloats)) +
            " + k / 4, p.y), 0)[k % 4];\n}\n";
     src += "void main() {\n";
@@ -172,7 +174,7 @@ std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const 
     Texture inputs = inputTexture(cases, inSlots);
     glActiveTexture(GL_TEXTURE0);
     probe.setIfActive("probeInputs", kInputUnit);
-    Framebuffer target(kWidth, rows, ColorFormat::RGBA32F, false);
+    Framebuffer target(2 * kWidth, 2 * rows, ColorFormat::RGBA32F, false);
     target.bind();
     static Mesh* square = nullptr;  // the worker draws many probes; one square serves them all
     if (!square) square = new Mesh(makeSquare());
@@ -185,7 +187,7 @@ std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const 
         OIIO::ImageBuf image = target.read();  // top row first: flip back to GL rows
         for (size_t i = 0; i < cases.size(); ++i) {
             float px[4];
-            image.getpixel(int(i % kWidth), rows - 1 - int(i / kWidth), px, 4);
+            image.getpixel(2 * int(i % kWidth), 2 * rows - 1 - 2 * int(i / kWidth), px, 4);
             for (int c = 0; c < 4 && slot * 4 + c < outFloats; ++c) out[i][size_t(slot * 4 + c)] = px[c];
         }
     }

@@ -1,9 +1,9 @@
 // probe.h: the shader that runs one function suite's cases.
 //
 // The probe is generated from the suite's signature: a main that reads case
-// i's inputs from a float texture (case i at pixel (i % 64, i / 64), its
-// floats in texels i % 64 * slots + k of row i / 64), calls the student's
-// function once and writes its outputs, four floats per draw. It is compiled
+// i's inputs from a float texture (case i fills the 2x2 quad (i % 32, i / 32)
+// of the target, its floats in texels i % 32 * slots + k of row i / 32),
+// calls the student's function and writes its outputs, four floats a draw. It is compiled
 // after the lab's library files and the student's files, so it sees exactly
 // what the lab's own main shader sees.
 #pragma once

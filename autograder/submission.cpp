@@ -28,15 +28,10 @@ static bool readStudentFile(const fs::path& root, const fs::path& path, std::str
             return why = "is inside a symbolically linked folder; submit the files themselves", false;
     }
     if (lstat(path.c_str(), &st) != 0) return false;  // simply absent
-    if (S_ISLNK(st.st_mode)) return why = "is a symbolic link; submit the file itself", false;
-    if (!S_ISREG(st.st_mode)) return why = "is not a regular file", false;
-    if (size_t(st.st_size) > kMaxStudentFileBytes)
-        return why = "is " + std::to_string(st.st_size) + " bytes, over the limit of " +
-                     std::to_string(kMaxStudentFileBytes),
-               false;
+    why = studentFileProblem(path.string());
+    if (!why.empty()) return false;
     std::ifstream in(path, std::ios::binary);
     bytes.assign((std::istreambuf_iterator<char>(in)), {});
-    if (bytes.find('\0') != std::string::npos) return why = "is binary, not GLSL text", false;
     return true;
 }
 
@@ -55,6 +50,7 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
         fs::create_directories(sub.staging + "/" + lab->id);
         for (const std::string& file : lab->studentFiles) {
             bool found = false;
+            std::string refusal;
             for (const fs::path& candidate :
                  {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file, fs::path(dir) / file}) {
                 std::string bytes, why;
@@ -66,11 +62,16 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
                     break;
                 }
                 if (!why.empty()) {
-                    sub.notes.push_back(fs::relative(candidate, dir).string() + " " + why);
-                    used.insert(fs::relative(candidate, dir).string());
+                    std::string rel = fs::relative(candidate, dir).string();
+                    sub.notes.push_back(rel + " " + why);
+                    used.insert(rel);
+                    if (refusal.empty()) refusal = rel + " " + why;
                 }
             }
-            if (!found) sub.missing[lab->id].push_back(file);
+            if (!found && !refusal.empty())
+                sub.refused[lab->id].push_back(refusal);
+            else if (!found)
+                sub.missing[lab->id].push_back(file);
         }
     }
     sub.hash = hashBytes(all);

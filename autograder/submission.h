@@ -13,12 +13,11 @@
 
 namespace texmap {
 
-constexpr size_t kMaxStudentFileBytes = 256 * 1024;
-
 struct Submission {
     std::string source;                                       // the folder as given
     std::string staging;                                      // private copy: staging/<lab>/<file>
-    std::map<std::string, std::vector<std::string>> missing;  // lab -> files not found or refused
+    std::map<std::string, std::vector<std::string>> missing;  // lab -> files not found
+    std::map<std::string, std::vector<std::string>> refused;  // lab -> "path why" for files found but refused
     std::vector<std::string> notes;                           // why a file was refused, for the student
     std::vector<std::string> ignored;                         // other paths in the submission (relative)
     std::string hash;                                         // of every accepted file's name and bytes

@@ -19,16 +19,26 @@
 #include "files.h"
 #include "framebuffer.h"
 #include "functions.h"
+#include "goldens.h"
 #include "graded.h"
 #include "grader.h"
 #include "mistakes.h"
 #include "probe.h"
 #include "renderer.h"
+#include "source_checks.h"
 
 namespace texmap {
 namespace {
 
 namespace fs = std::filesystem;
+
+// "0.104% (allowed: 0.1%)": as many digits as it takes for a share over
+// its limit never to print as equal to it.
+std::string percentAgainstLimit(double share, double limit) {
+    int digits = 2;
+    while (digits < 8 && share > limit && format("%.*f", digits, share) == format("%.*f", digits, limit)) digits++;
+    return format("%.*f%% (allowed: %.*f%%)", digits, share, digits, limit);
+}
 
 void send(int fd, const nlohmann::json& j) {
     std::string line = j.dump() + "\n";
@@ -58,6 +68,12 @@ class Worker {
             _exit(0);
         }
         if (options_.matchMistakes) loadSignatures();
+        try {
+            nlohmann::json manifest = nlohmann::json::parse(readTextFile(manifestPath(lab_.id), 16 << 20));
+            findings_ = checkSource(lab_, plan_, shaderDir_, manifest.value("stubs", nlohmann::json::object()));
+        } catch (const std::exception&) {
+            // No manifest (no goldens yet): every test reports that on its own.
+        }
         send(fd_, {{"ready", context_->info().renderer}});
         for (size_t i = from; i < plan_.tests.size(); ++i) {
             send(fd_, {{"start", i}});
@@ -89,6 +105,7 @@ class Worker {
     std::unique_ptr<HeadlessContext> context_;
     Program program_;
     nlohmann::json signatures_ = nlohmann::json::object();  // golden/<lab>/mistakes.json's "mistakes"
+    SourceFindings findings_;
 
     void loadSignatures() {
         try {
@@ -107,6 +124,8 @@ class Worker {
     }
 
     TestResult imageTest(const TestSpec& s) {
+        std::string blocked = findings_.blocking(s.uses);
+        if (!blocked.empty()) return result(s, Verdict::Fail, "scene " + s.name + ": " + blocked);
         GradedRender g = gradedRender(lab_, s);
         const int step = g.step;
         if (!fs::is_regular_file(g.goldenPath))
@@ -135,11 +154,12 @@ class Worker {
         std::string& out = r.output;
         out = "scene " + s.name + " (step " + std::to_string(step) + "): ";
         if (c.sizeMismatch) return out += "image size differs from the golden image", r;
-        out += format("%.2f%% of pixels differ by more than %.3g (allowed: %.2f%%)", c.failedPercent(), s.fail,
-                      s.failPercent);
-        out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
+        out += percentAgainstLimit(c.failedPercent(), s.failPercent) + " of pixels differ by more than " +
+               format("%.3g", s.fail);
         if (c.nonFinite)
             out += format("; %ld pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite);
+        else
+            out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
         if (ok) return r;
         float mine[4], want[4];
         yours.getpixel(c.worstX, c.worstY, mine);
@@ -147,15 +167,16 @@ class Worker {
         out += "\n  worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
                format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " +
                format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
-        if (placeholderShare(yours) > 0.2) {
-            out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
-        } else if (!s.hint.empty()) {
-            out += "\n  hint: " + s.hint;
-        }
+        // The most specific word first: a known mistake these pixels match,
+        // else the placeholder, else the scene's general hint.
         std::string mistake = matchImageMistake(yours, c, s);
         if (!mistake.empty()) {
             out += "\n  this looks like a known mistake (" + mistake + "): " + signatures_[mistake].value("hint", "");
             r.metrics["mistake"] = mistake;
+        } else if (placeholderShare(yours) > 0.2) {
+            out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
+        } else if (!s.hint.empty()) {
+            out += "\n  hint: " + s.hint;
         }
         return r;
     }
@@ -178,26 +199,32 @@ class Worker {
     TestResult functionTest(const TestSpec& s) {
         const FunctionSuite* suite = findFunctionSuite(lab_.id, s.name);
         if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
+        std::string blocked = findings_.blocking({suite->task});
+        if (!blocked.empty()) return result(s, Verdict::Fail, s.name + ": " + blocked);
         std::vector<FunctionCase> cases = suite->cases();
         Program probe = compileProbe(lab_, *suite, shaderDir_);
         std::vector<Outputs> outputs = runProbe(*suite, probe, cases);
+        if (std::string rule = hardwareRule(*suite); !rule.empty() && callsTheHardware(*suite, probe, cases, outputs))
+            return result(s, Verdict::Fail,
+                          s.name + ": breaks the lab's rule \"" + rule +
+                              "\": its results change "
+                              "when only the texture's own sampler settings (filter, wrap, "
+                              "border, LOD bias) change, and only the hardware reads those");
         FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
+        FunctionScore score = scoreFunction(s, cases, check);
+        if (!score.problem.empty()) return result(s, Verdict::Crash, "grader error: " + score.problem);
         TestResult r = result(s, check.wrong ? Verdict::Fail : Verdict::Pass, "");
-        // Partial credit by the share of cases right, to the hundredth of a point.
-        r.score = std::floor(s.points * double(check.total - check.wrong) / double(check.total) * 100) / 100;
+        r.score = score.points;
         r.metrics = {{"cases", check.total},
                      {"wrong", check.wrong},
                      {"non_finite", check.nonFinite},
                      {"max_error", std::isfinite(check.maxError) ? check.maxError : -1.0}};
         r.output = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
-                   " cases right";
+                   " cases right" + (check.wrong ? format(", %.2f of %g points", r.score, s.points) : "");
         if (!check.wrong) return r;
-        for (const std::string& line : wrongCaseLines(*suite, cases, outputs, check, 3)) r.output += "\n  " + line;
-        if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
-        if (!s.hint.empty()) r.output += "\n  hint: " + s.hint;
-        // Every known mistake whose recorded outputs these are: two mistakes
-        // can give the same outputs (a transposed matrix and a missing shift
-        // move every point alike), and then both are named.
+        // The most specific first: every known mistake whose recorded outputs
+        // these are (two mistakes can move every point alike, a transposed
+        // matrix and a missing shift, and then both are named).
         for (auto& [name, sig] : signatures_.items()) {
             if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
             if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
@@ -205,7 +232,66 @@ class Worker {
             if (!r.metrics.contains("mistake")) r.metrics["mistake"] = name;
             r.metrics["mistakes"].push_back(name);
         }
+        nlohmann::json groups = nlohmann::json::array();
+        for (const GroupResult& g : score.groups) {
+            groups.push_back(
+                {{"name", g.name}, {"cases", g.total}, {"wrong", g.wrong}, {"share", g.share}, {"earned", g.earned}});
+            if (!g.wrong) continue;
+            r.output += format("\n  %s: %ld of %ld cases wrong%s, %.2f of %.2f points", g.name.c_str(), g.wrong,
+                               g.total, g.stiff ? " (all or nothing)" : "", s.points * g.earned, s.points * g.share);
+            r.output += "\n    simplest: " + caseLine(*suite, cases[size_t(g.simplest)], outputs[size_t(g.simplest)]);
+            if (g.worst != g.simplest)
+                r.output += "\n    worst:    " + caseLine(*suite, cases[size_t(g.worst)], outputs[size_t(g.worst)]);
+            // A named mistake says it better than any group's general hint.
+            if (!g.hint.empty() && !r.metrics.contains("mistake")) r.output += "\n    general hint: " + g.hint;
+        }
+        r.metrics["groups"] = groups;
+        if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
+        if (!s.hint.empty() && !r.metrics.contains("mistake")) r.output += "\n  general hint: " + s.hint;
         return r;
+    }
+
+    // A rule of the plan over this function, where the function takes a
+    // sampler: then its behaviour shows the rule kept or broken.
+    std::string hardwareRule(const FunctionSuite& suite) const {
+        bool sampler = false;
+        for (GlslType t : suite.parsed.inputs()) sampler |= t == GlslType::Sampler2D;
+        for (const LabRule& rule : plan_.rules)
+            if (sampler &&
+                std::find(rule.functions.begin(), rule.functions.end(), suite.name()) != rule.functions.end())
+                return rule.name;
+        return "";
+    }
+
+    // The same cases with every texture's sampler state changed (filters,
+    // wraps, border colour, LOD bias): texelFetch reads none of it, so a
+    // function that reads texels itself answers exactly as before.
+    bool callsTheHardware(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases,
+                          const std::vector<Outputs>& before) {
+        FunctionSuite other = suite;
+        other.bind = [&suite](Program& p) {
+            std::shared_ptr<void> keep = suite.bind ? suite.bind(p) : nullptr;
+            const float border[4] = {0.9f, 0.1f, 0.3f, 0.7f};
+            for (int unit = 0; unit < 7; ++unit) {
+                glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+                GLint bound = 0;
+                glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+                if (!bound) continue;
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+                glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 1.5f);
+            }
+            glActiveTexture(GL_TEXTURE0);
+            return keep;
+        };
+        std::vector<Outputs> after = runProbe(other, probe, cases);
+        for (size_t i = 0; i < cases.size(); ++i)
+            for (size_t k = 0; k < before[i].size(); ++k)
+                if (before[i][k] != after[i][k] && !(std::isnan(before[i][k]) && std::isnan(after[i][k]))) return true;
+        return false;
     }
 };
 

@@ -1,5 +1,6 @@
 #include "files.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -44,6 +45,19 @@ void writeFileAtomic(const std::string& path, const std::string& text) {
         fs::remove(temp, ec);
         throw Error(where(path) + "cannot write: " + ec.message());
     }
+}
+
+std::string studentFileProblem(const std::string& path) {
+    struct stat st;
+    if (lstat(path.c_str(), &st) != 0) return "does not exist";
+    if (S_ISLNK(st.st_mode)) return "is a symbolic link; submit the file itself";
+    if (!S_ISREG(st.st_mode)) return "is not a regular file";
+    if (size_t(st.st_size) > kMaxStudentFileBytes)
+        return "is " + std::to_string(st.st_size) + " bytes, over the limit of " + std::to_string(kMaxStudentFileBytes);
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    if (bytes.find('\0') != std::string::npos) return "is binary, not GLSL text";
+    return "";
 }
 
 std::string hashBytes(const std::string& bytes, const std::string& seed) {

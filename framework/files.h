@@ -13,4 +13,11 @@ void writeFileAtomic(const std::string& path, const std::string& text);
 std::string hashBytes(const std::string& bytes, const std::string& seed = "");
 std::string hashFiles(const std::vector<std::string>& paths);  // names and contents
 
+// The one set of limits on a student's file, for the window, `render` and the
+// grader alike: a regular file (not a link), at most this size, text.
+constexpr size_t kMaxStudentFileBytes = 256 * 1024;
+// "" when `path` may be read as a student's file, else why not ("is a
+// symbolic link; ..."); an absent file is "does not exist".
+std::string studentFileProblem(const std::string& path);
+
 }  // namespace texmap

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "error.h"
+#include "files.h"
 
 namespace texmap {
 
@@ -87,6 +88,14 @@ std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders)
         return fs::is_directory(nested) ? nested.string() : shaders;
     }
     return projectRoot() + (solution ? "/solutions/" : "/labs/") + lab.id;
+}
+
+void checkStudentFiles(const Lab& lab, const std::string& dir) {
+    for (const std::string& f : lab.studentFiles) {
+        std::string path = dir + "/" + f, why = studentFileProblem(path);
+        if (!why.empty() && why != "does not exist")
+            throw Error(where(path) + why + " (the grader refuses such a file, so it is not run here either)");
+    }
 }
 
 }  // namespace texmap

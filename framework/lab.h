@@ -72,5 +72,9 @@ std::string projectRoot();
 // Where a lab's student files are for `--solution` / `--shaders DIR` / neither.
 // DIR may hold the lab folders (a submission of labs/) or the files themselves.
 std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders);
+// Throws Error naming the first student file in `dir` that the grader would
+// refuse (a link, too large, binary: files.h), so the window and `render`
+// never run what grading will not accept.
+void checkStudentFiles(const Lab& lab, const std::string& dir);
 
 }  // namespace texmap

@@ -80,6 +80,7 @@ struct Runner {
             sceneIndex = size_t(it - scenes.begin());
         }
         std::string dir = shaderDir(lab, o.solution, o.shaders);
+        checkStudentFiles(lab, dir);
         program = std::make_unique<ReloadingProgram>(lab.programFiles(dir));
         std::string solutions = shaderDir(lab, true, "");
         if (!o.solution && fs::is_directory(solutions))

@@ -2,6 +2,7 @@
 // and huge coordinates, exact texel edges, 1x1 and non-power-of-two
 // textures) and the expected values from GL's rules (sampling.h).
 #include <cmath>
+#include <limits>
 
 #include "functions.h"
 #include "procedural.h"
@@ -17,8 +18,30 @@ const glm::dvec4 kBorder(0.25, 0.5, 0.75, 0.5);  // no texel-code texel has alph
 const CodeTexture kTextures[3] = {{8, 8, kBorder}, {7, 5, kBorder}, {1, 1, kBorder}};
 const std::vector<std::string> kCodeSamplers = {"code8x8", "code7x5", "code1x1"};
 const int kWraps[4] = {kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder};
-const float kCoords[] = {-10000.3f, -2.3f, -1.0f, -0.5f,  -0.03f, 0.0f, 0.02f, 0.25f,
-                         0.3f,      0.5f,  0.77f, 0.999f, 1.0f,   1.3f, 2.71f, 10000.6f};
+// With the stiff ones: a hair below 0 (-1e-9, where fract() gives 1 in float)
+// and below 1 (1 - 2^-24), and k + 37.5/256 far out (2^17 + 37.5/256 is not a
+// float: the case asks for the texel of the float the probe is given, which
+// is what GL samples too).
+const float kCoords[] = {-10000.3f,
+                         -2.3f,
+                         -1.0f,
+                         -0.5f,
+                         -0.03f,
+                         -1e-9f,
+                         0.0f,
+                         0.02f,
+                         0.25f,
+                         0.3f,
+                         0.5f,
+                         0.77f,
+                         0.999f,
+                         0.99999994f,
+                         1.0f,
+                         1.3f,
+                         2.71f,
+                         1.0f + 37.5f / 256,
+                         131072.0f + 37.5f / 256,
+                         10000.6f};
 
 const char* wrapName(int mode) {
     switch (mode) {
@@ -66,10 +89,11 @@ std::string describeTexel(const Outputs& out) {
     return format("texel code (%.4g, %.4g) at level %d", v.x, v.y, level);
 }
 
-std::string wrapGroup(long i, long size) {
-    if (size == 1) return "size 1";
-    if (i >= 0 && i < size) return "i inside 0..size-1";
+std::string wrapGroup(long i, long size, int mode) {
+    bool inside = i >= 0 && i < size;
+    if (mode == kClampToBorder && !inside) return "border (-1)";
     if (std::labs(i) >= 10000) return "far i";
+    if (inside) return "i inside 0..size-1";
     return i < 0 ? "negative i" : "i >= size";
 }
 
@@ -83,15 +107,23 @@ std::vector<FunctionCase> wrapCases() {
                 c.in = {int(i), int(size), mode};
                 c.expected = {wrapIndex(i, size, mode)};
                 c.call = format("wrapIndex(%ld, %ld, %s)", i, size, wrapName(mode));
-                c.group = wrapGroup(i, size);
+                c.group = wrapGroup(i, size, mode);
                 out.push_back(c);
             }
     return out;
 }
 
-std::string coordGroup(float u, float v) {
+// Which group a sampler case is in; the first that applies: a 1x1 texture,
+// far coordinates, the stiff point of the filter (a texel edge for NEAREST,
+// a texel centre for LINEAR), the non-power-of-two texture, outside [0, 1].
+std::string samplerGroup(const CodeTexture& t, float u, float v, double a, double b, bool linear) {
     auto far = [](float x) { return std::fabs(x) >= 100; };
+    auto whole = [](double x) { return x == std::floor(x); };
+    if (t.width == 1) return "1x1 texture";
     if (far(u) || far(v)) return "far coordinates";
+    if (!linear && (whole(a) || whole(b))) return "exactly on texel edges";
+    if (linear && (whole(a - 0.5) || whole(b - 0.5))) return "on texel centres";
+    if (t.width != t.height) return "non-power-of-two size";
     if (u < 0 || v < 0 || u > 1 || v > 1) return "outside [0, 1]";
     return "inside [0, 1]";
 }
@@ -128,7 +160,7 @@ std::vector<FunctionCase> samplerCases(bool linear) {
                             c.call = format("%s(%dx%d texture, uv = (%.7g, %.7g), level %d, wrap (%s, %s))",
                                             linear ? "sampleBilinear" : "sampleNearest", t.width, t.height, u, v, level,
                                             wrapName(ws), wrapName(wt));
-                            c.group = t.width == 1 ? "1x1 texture" : coordGroup(u, v);
+                            c.group = samplerGroup(t, u, v, a, b, linear);
                             out.push_back(c);
                         }
     return out;
@@ -145,7 +177,8 @@ std::vector<FunctionCase> lodCases() {
                                      {3, 0, 0, 0.5f},
                                      {1e4f, 0, 0, 1e4f},
                                      {0, 0, 0.5f, 0.5f},
-                                     {-2, -2, 2, 2}};
+                                     {-2, -2, 2, 2},
+                                     glm::vec4(std::numeric_limits<float>::quiet_NaN())};
     const glm::ivec2 sizes[] = {{8, 8}, {7, 5}, {1, 1}, {1024, 1}};
     for (const glm::vec4& d : derivatives)
         for (glm::ivec2 size : sizes)
@@ -156,7 +189,10 @@ std::vector<FunctionCase> lodCases() {
                 c.tolerance = 1e-4;
                 c.call = format("levelOfDetail(uvDx = (%g, %g), uvDy = (%g, %g), size = (%d, %d), bias = %g)", d.x, d.y,
                                 d.z, d.w, size.x, size.y, bias);
-                c.group = d == glm::vec4(0) ? "zero footprint" : bias != 0 ? "with a bias" : "ordinary footprints";
+                c.group = std::isnan(d.x)     ? "not-a-number footprint"
+                          : d == glm::vec4(0) ? "zero footprint"
+                          : bias != 0         ? "with a bias"
+                                              : "ordinary footprints";
                 out.push_back(c);
             }
     return out;
@@ -166,7 +202,7 @@ std::vector<FunctionCase> trilinearCases() {
     std::vector<FunctionCase> out;
     const float coords[] = {-2.3f, -0.03f, 0.0f, 0.3f, 0.5f, 0.999f, 1.3f, 10000.6f};
     for (int k = 0; k < 3; ++k)
-        for (float lambda : {-1.0f, 0.0f, 0.3f, 1.0f, 1.5f, 2.75f, 3.0f, 10.0f})
+        for (float lambda : {-1.0f, -0.5f, 0.0f, 0.3f, 1.0f, 1.5f, 2.75f, 3.0f, 10.0f})
             for (int w : kWraps)
                 for (float u : coords)
                     for (float v : coords) {
@@ -179,7 +215,8 @@ std::vector<FunctionCase> trilinearCases() {
                         c.call = format(
                             "sampleTrilinear(%dx%d texture, uv = (%.7g, %.7g), lambda %g, lastLevel %d, wrap %s)",
                             t.width, t.height, u, v, lambda, last, wrapName(w));
-                        c.group = lambda <= 0            ? "lambda <= 0"
+                        c.group = t.width == 1           ? "1x1 texture"
+                                  : lambda <= 0          ? "lambda <= 0"
                                   : lambda > float(last) ? "lambda past lastLevel"
                                                          : "lambda between levels";
                         out.push_back(c);

@@ -90,9 +90,6 @@ std::vector<FunctionCase> latLongCases() {
             v = std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi;
         }
         c.tolerance = 2e-6;
-        // Just left of the seam, u is 1 - tiny in exact arithmetic; in float
-        // it may round to 1, which a correct answer turns into 0.
-        if (u > 1 - 1e-6) c.tolerance = 1.0 - u + 2e-6, u = 0;
         c.expected = {glm::dvec2(u, v)};
         c.call = format("sphereTexCoordsLatLong(vec3(%.7g, %.7g, %.7g))", p.x, p.y, p.z);
         c.group = sphereGroup(p);
@@ -139,7 +136,9 @@ const bool registered = [] {
     upright.function = "uprightTextureMatrix", upright.adapter = kUprightApplied;
     registerFunctionSuite(upright);
     registerFunctionSuite(suite("L2.3", "vec2 sphereTexCoordsXY(vec3 pModel)", xyCases));
-    registerFunctionSuite(suite("L2.4", "vec2 sphereTexCoordsLatLong(vec3 pModel)", latLongCases));
+    FunctionSuite latLong = suite("L2.4", "vec2 sphereTexCoordsLatLong(vec3 pModel)", latLongCases);
+    latLong.periods = {1, 0};  // u goes round the sphere; v does not
+    registerFunctionSuite(latLong);
     return true;
 }();
 

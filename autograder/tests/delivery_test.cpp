@@ -142,7 +142,13 @@ TEST(Report, OpensInAHeadlessBrowserWithEveryImageLoaded) {
     GradeOptions o;
     o.reportDir = dir.path + "/report";
     o.labs = {"01-filters"};
-    GradeResult r = gradeSubmission(kRoot + "/labs", o);
+    // A submission with one function wrong, so every scene renders and some fail.
+    test::TempDir sub;
+    test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
+        size_t at = text.find("vec2 a = uv * vec2(size) - 0.5;");
+        text.replace(at, 31, "vec2 a = uv * vec2(size);      ");
+    });
+    GradeResult r = gradeSubmission(sub.path, o);
     writeHtmlReport(r, o.reportDir);
     std::string command =
         "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
@@ -161,7 +167,7 @@ TEST(Report, OpensInAHeadlessBrowserWithEveryImageLoaded) {
     EXPECT_EQ(std::stoi(loaded[1]), images) << "some images did not load";
 }
 
-TEST(Mutants, EveryKnownMistakeFailsATestAndTheSolutionPassesAll) {
+TEST(Mutants, EveryMistakeFailsEveryVariantPassesAndTheFirstHintNamesTheMistake) {
     test::TempDir dir;
     int status = test::run(std::string(TEXMAP_BINARY) + " mutants > " + dir.path + "/out.txt 2>&1");
     std::string out = test::readFile(dir.path + "/out.txt");
@@ -171,6 +177,19 @@ TEST(Mutants, EveryKnownMistakeFailsATestAndTheSolutionPassesAll) {
     ASSERT_TRUE(std::regex_search(out, m, std::regex("mutation score: (\\d+)/(\\d+)")));
     EXPECT_EQ(m[1], m[2]);
     EXPECT_GE(std::stoi(m[2]), 10);
+    // The mirror image: correct solutions written another way keep every point,
+    // at least ten per lab.
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("correct variants: (\\d+)/(\\d+)")));
+    EXPECT_EQ(m[1], m[2]);
+    EXPECT_GE(std::stoi(m[2]), 20);
+    for (const char* lab : {"01-filters", "02-faces"}) {
+        const std::regex accepted(std::string("  ") + lab + " +\\S+ +full marks");
+        long n = std::distance(std::sregex_iterator(out.begin(), out.end(), accepted), std::sregex_iterator());
+        EXPECT_GE(n, 10) << lab;
+    }
+    // For every known mistake the report's first hint is the one naming it.
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("first hint names the mistake: (\\d+)/(\\d+)")));
+    EXPECT_EQ(m[1], m[2]);
 }
 
 }  // namespace

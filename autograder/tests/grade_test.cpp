@@ -43,18 +43,39 @@ TEST(SolutionGrade, EarnsFullMarksWith128BitVectors) {
     EXPECT_EQ(r.score(), r.maxScore()) << failures(r);
 }
 
-TEST(StubGrade, EveryTestRunsAndScoresLowWithoutCrashing) {
+TEST(StubGrade, UntouchedStubsScoreNothingAndSaySo) {
     GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/labs", GradeOptions{});
     ASSERT_FALSE(r.tests.empty());
     for (const auto& t : r.tests) {
-        EXPECT_TRUE(t.verdict == Verdict::Pass || t.verdict == Verdict::Fail) << t.id << ": " << t.output;
-        EXPECT_FALSE(t.output.empty()) << t.id;
+        EXPECT_EQ(t.verdict, Verdict::Fail) << t.id << ": " << t.output;
+        EXPECT_NE(t.output.find("not written yet"), std::string::npos) << t.id << ": " << t.output;
     }
-    EXPECT_LT(r.score(), 0.2 * r.maxScore());
-    // Image tests of unfinished work say so.
-    bool placeholderHint = false;
-    for (const auto& t : r.tests) placeholderHint |= t.output.find("TODO placeholder") != std::string::npos;
-    EXPECT_TRUE(placeholderHint);
+    EXPECT_EQ(r.score(), 0);
+}
+
+TEST(StubGrade, OneWrittenFunctionEarnsOnlyItsOwnTests) {
+    test::TempDir dir;
+    // wrapIndex written (the solution's), every other function still the stub.
+    test::plantLab(dir.path, "01-filters", false, [](std::string& text) {
+        std::string solution = test::readFile(std::string(TEXMAP_SOURCE_DIR) + "/solutions/01-filters/filters.glsl");
+        auto body = [](const std::string& s) {
+            size_t a = s.find("int wrapIndex(");
+            return s.substr(a, s.find("\n}\n", a) + 3 - a);
+        };
+        std::string helper = solution.substr(solution.find("int floorMod("));
+        helper = helper.substr(0, helper.find("\n}\n") + 3);
+        text.replace(text.find(body(text)), body(text).size(), helper + "\n" + body(solution));
+    });
+    GradeOptions o;
+    o.labs = {"01-filters"};
+    GradeResult r = gradeSubmission(dir.path, o);
+    for (const auto& t : r.tests) {
+        if (t.id == "function:wrapIndex") {
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.output;
+        } else {
+            EXPECT_EQ(t.score, 0) << t.id << ": " << t.output;
+        }
+    }
 }
 
 }  // namespace

@@ -138,7 +138,20 @@ TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
         bool noted = false;
         for (const auto& n : r.notes) noted |= n.find(says) != std::string::npos;
         EXPECT_TRUE(noted) << says;
-        for (const TestResult* t : ofLab(r, "01-filters")) EXPECT_EQ(t->verdict, Verdict::Missing);
+        // Refused is not missing: every test of the lab says which file and why.
+        for (const TestResult* t : ofLab(r, "01-filters")) {
+            EXPECT_EQ(t->verdict, Verdict::Refused) << t->output;
+            EXPECT_NE(t->output.find("01-filters/filters.glsl"), std::string::npos) << t->output;
+            EXPECT_NE(t->output.find(says), std::string::npos) << t->output;
+        }
+        // The window and `render` refuse the same file, naming it.
+        const Lab& lab = findLab("01-filters");
+        try {
+            checkStudentFiles(lab, sub.path + "/01-filters");
+            ADD_FAILURE() << "render would run a file the grader refuses: " << says;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
         EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "notes.txt"), r.ignored.end());
         EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "build/huge.bin"), r.ignored.end());
     };
@@ -157,7 +170,10 @@ TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
     test::TempDir sub;
     fs::create_directory_symlink(solutions + "/01-filters", sub.path + "/01-filters");
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
-    for (const TestResult* t : ofLab(r, "01-filters")) EXPECT_EQ(t->verdict, Verdict::Missing) << t->output;
+    for (const TestResult* t : ofLab(r, "01-filters")) {
+        EXPECT_EQ(t->verdict, Verdict::Refused) << t->output;
+        EXPECT_NE(t->output.find("symbolically linked folder"), std::string::npos) << t->output;
+    }
 }
 
 TEST(Robustness, FilesAtTheTopOrUnderLabsAreFound) {

@@ -60,7 +60,12 @@ struct BadScene {
     const char* text;
     const char* where;  // "line:column"
     const char* says;
+    const char* name;  // the case's name in test output
 };
+// gtest prints a parameter on each run; without this it prints raw bytes.
+void PrintTo(const BadScene& bad, std::ostream* os) {
+    *os << bad.name;
+}
 
 class MalformedScene : public ::testing::TestWithParam<BadScene> {};
 
@@ -79,24 +84,28 @@ TEST_P(MalformedScene, IsRejectedWithFileLineAndColumn) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, MalformedScene,
     ::testing::Values(
-        BadScene{"[image]\nwidth = 64\nheight = = 3\n", "3:10", ""},  // TOML syntax
-        BadScene{"[image]\nwidht = 64\n[[object]]\nmesh = \"square\"\n", "2:1", "unknown key 'image.widht'"},
-        BadScene{"[image]\nwidth = \"big\"\n", "2:9", "must be an integer"},
-        BadScene{"[image]\nwidth = 100000\n", "2:9", "out of range"},
-        BadScene{"[[object]]\nmesh = \"teapot\"\n", "2:8", "unknown mesh 'teapot'"},
-        BadScene{"[[object]]\nscale = [1, 1, 1]\n", "1:1", "missing required key 'object.mesh'"},
-        BadScene{"[[object]]\nmesh = \"square\"\ntextures = [\"nope\"]\n", "3:13", "no [[texture]] named 'nope'"},
+        BadScene{"[image]\nwidth = 64\nheight = = 3\n", "3:10", "", "TomlSyntax"},  // TOML syntax
+        BadScene{"[image]\nwidht = 64\n[[object]]\nmesh = \"square\"\n", "2:1", "unknown key 'image.widht'",
+                 "MisspeltKey"},
+        BadScene{"[image]\nwidth = \"big\"\n", "2:9", "must be an integer", "WidthNotAnInteger"},
+        BadScene{"[image]\nwidth = 100000\n", "2:9", "out of range", "WidthOutOfRange"},
+        BadScene{"[[object]]\nmesh = \"teapot\"\n", "2:8", "unknown mesh 'teapot'", "UnknownMesh"},
+        BadScene{"[[object]]\nscale = [1, 1, 1]\n", "1:1", "missing required key 'object.mesh'", "ObjectWithoutMesh"},
+        BadScene{"[[object]]\nmesh = \"square\"\ntextures = [\"nope\"]\n", "3:13", "no [[texture]] named 'nope'",
+                 "UnknownTextureName"},
         BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nmin_filter = \"bilinear\"\n", "4:14",
-                 "unknown min filter 'bilinear'"},
-        BadScene{"[[texture]]\nname = \"t\"\n", "1:1", "exactly one of 'file' or 'procedural'"},
-        BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nsize = [0, 4]\n", "4:8", "texture.size"},
-        BadScene{"[camera]\neye = [0, 0]\n", "2:7", "array of 3 numbers"},
-        BadScene{"[camera]\neye = [0, 1, 0]\nup = [0, 1, 0]\n", "1:1", "on one line"},
-        BadScene{"[[object]]\nmesh = \"square\"\nscale = [1, 0, 1]\n", "1:1", "scale must not be zero"},
-        BadScene{"[params]\ngain = true\n[[object]]\nmesh = \"square\"\n", "2:8", "must be a finite number"},
-        BadScene{"image = 3\n", "1:9", "[image] must be a table"},
-        BadScene{"[image]\nwidth = 8\n", "1:1", "at least one [[object]]"}),
-    [](const ::testing::TestParamInfo<BadScene>& info) { return "case" + std::to_string(info.index); });
+                 "unknown min filter 'bilinear'", "UnknownMinFilter"},
+        BadScene{"[[texture]]\nname = \"t\"\n", "1:1", "exactly one of 'file' or 'procedural'", "TextureWithoutSource"},
+        BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nsize = [0, 4]\n", "4:8", "texture.size",
+                 "ZeroTextureSize"},
+        BadScene{"[camera]\neye = [0, 0]\n", "2:7", "array of 3 numbers", "EyeWithTwoNumbers"},
+        BadScene{"[camera]\neye = [0, 1, 0]\nup = [0, 1, 0]\n", "1:1", "on one line", "UpAlongTheView"},
+        BadScene{"[[object]]\nmesh = \"square\"\nscale = [1, 0, 1]\n", "1:1", "scale must not be zero", "ZeroScale"},
+        BadScene{"[params]\ngain = true\n[[object]]\nmesh = \"square\"\n", "2:8", "must be a finite number",
+                 "ParamNotANumber"},
+        BadScene{"image = 3\n", "1:9", "[image] must be a table", "ImageNotATable"},
+        BadScene{"[image]\nwidth = 8\n", "1:1", "at least one [[object]]", "NoObject"}),
+    [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
 TEST(Scene, MissingFileIsNamed) {
     try {

@@ -42,3 +42,10 @@ bool haveSolutions();
 std::string backendParamName(const ::testing::TestParamInfo<Backend>& info);
 
 }  // namespace texmap::test
+
+namespace texmap {
+// gtest prints each parameter; without this a Backend prints as raw bytes.
+inline void PrintTo(Backend b, std::ostream* os) {
+    *os << backendName(b);
+}
+}  // namespace texmap

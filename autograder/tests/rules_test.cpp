@@ -1,0 +1,147 @@
+// The lab's rules: lab 1's samplers must not call the hardware, however the
+// call is spelled. Each way below is a real submission graded end to end;
+// the grader must name the rule and the function. Then the parts: the
+// source reader (comments, macros, helpers) and the group scoring.
+#include <gtest/gtest.h>
+
+#include "functions.h"
+#include "glsl_source.h"
+#include "grader_test_util.h"
+
+namespace texmap {
+namespace {
+
+struct HardwareCall {
+    const char* name;
+    const char* prelude;  // put before the first function
+    const char* line;     // put at the top of sampleBilinear's body
+};
+
+const HardwareCall kCalls[] = {
+    {"Direct", "", "return textureLod(t, uv, float(level));"},
+    {"PlainTexture", "", "if (level == 0) return texture(t, uv);"},
+    {"FunctionMacro", "#define SAMPLE(a, b, c) textureLod(a, b, c)\n", "return SAMPLE(t, uv, float(level));"},
+    {"ObjectMacro", "#define LOOKUP textureGrad\n", "return LOOKUP(t, uv, vec2(0.0), vec2(0.0));"},
+    {"Helper", "vec4 readHardware(sampler2D s, vec2 p) { return textureLod(s, p, 0.0); }\n",
+     "return readHardware(t, uv);"},
+    {"HelperOfAHelper",
+     "vec4 deep(sampler2D s, vec2 p) { return textureOffset(s, p, ivec2(0)); }\n"
+     "vec4 shallow(sampler2D s, vec2 p) { return deep(s, p); }\n",
+     "return shallow(t, uv);"},
+    {"DeadLookingBranch", "", "if (level >= 0 && uv.x > -1e30) return textureLod(t, uv, float(level));"},
+    {"CommentedOutIsFine", "", "// return textureLod(t, uv, 0.0);"},
+};
+
+class HardwareCallIn : public ::testing::TestWithParam<HardwareCall> {};
+void PrintTo(const HardwareCall& c, std::ostream* os) {
+    *os << c.name;
+}
+
+TEST_P(HardwareCallIn, SampleBilinearIsFlaggedByRuleAndName) {
+    const HardwareCall& call = GetParam();
+    test::TempDir dir;
+    test::plantLab(dir.path, "01-filters", true, [&](std::string& text) {
+        size_t body = text.find("vec4 sampleBilinear(");
+        body = text.find("{", body) + 1;
+        text.insert(body, std::string("\n    ") + call.line + "\n");
+        text.insert(text.find("int floorMod("), call.prelude);
+    });
+    GradeOptions o;
+    o.labs = {"01-filters"};
+    GradeResult r = gradeSubmission(dir.path, o);
+    bool expectFlag = std::string(call.name) != "CommentedOutIsFine";
+    for (const auto& t : r.tests) {
+        if (t.id != "function:sampleBilinear" && t.id != "function:sampleTrilinear" && t.id != "image:plane") continue;
+        if (!expectFlag) {
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << t.output;
+            continue;
+        }
+        EXPECT_EQ(t.score, 0) << t.id;
+        EXPECT_NE(t.output.find("no hardware sampler"), std::string::npos) << t.id << ": " << t.output;
+        EXPECT_NE(t.output.find("sampleBilinear"), std::string::npos) << t.id << ": " << t.output;
+    }
+    if (expectFlag)
+        for (const auto& t : r.tests)
+            if (t.id == "function:wrapIndex") {
+                EXPECT_EQ(t.verdict, Verdict::Pass) << "a rule costs only what it touches";
+            }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ways, HardwareCallIn, ::testing::ValuesIn(kCalls),
+                         [](const ::testing::TestParamInfo<HardwareCall>& info) {
+                             return std::string(info.param.name);
+                         });
+
+TEST(Rules, BehaviourCatchesACallTheSourceReaderMisses) {
+    // A plan whose rule forbids only texture(): the source reader lets
+    // textureLod through, and the probe's second run with other sampler
+    // state must see it.
+    test::PrivateRoot root("01-filters", R"(lab = "01-filters"
+[[rule]]
+name = "only texelFetch"
+functions = ["sampleNearest"]
+forbid = ["texture"]
+why = "Read texels yourself."
+[[function]]
+name = "sampleNearest"
+task = "L1.2"
+)");
+    test::TempDir dir;
+    test::plantLab(dir.path, "01-filters", true, [](std::string& text) {
+        size_t body = text.find("{", text.find("vec4 sampleNearest(")) + 1;
+        text.insert(body, "\n    return textureLod(t, uv, float(level));\n");
+    });
+    GradeResult r = gradeSubmission(dir.path, GradeOptions{});
+    ASSERT_EQ(r.tests.size(), 1u);
+    EXPECT_EQ(r.tests[0].score, 0);
+    EXPECT_NE(r.tests[0].output.find("only texelFetch"), std::string::npos) << r.tests[0].output;
+    EXPECT_NE(r.tests[0].output.find("sampler settings"), std::string::npos) << r.tests[0].output;
+}
+
+TEST(GlslSource, ExpandsMacrosAndFollowsHelpers) {
+    GlslSource s = readGlsl(R"(
+#define F(x) helper(x) /* a comment */
+#define G texture
+vec4 helper(vec2 p) { return G(tex, p); }
+// vec4 commented(vec2 p) { return textureLod(tex, p, 0.0); }
+vec4 top(vec2 p) {
+    return F(p);
+}
+)");
+    ASSERT_TRUE(s.functions.count("top"));
+    EXPECT_FALSE(s.functions.count("commented"));
+    EXPECT_TRUE(s.functions["top"].calls.count("helper"));
+    EXPECT_EQ(forbiddenCalls(s, "top", {"texture", "textureLod"}),
+              std::vector<std::string>{"top -> helper calls texture()"});
+}
+
+TEST(GlslSource, AStubBodyIsRecognisedWhateverItsSpacing) {
+    GlslSource a = readGlsl("int f(int i) {\n    // TODO(L1.1): replace this line.\n    return 0;\n}\n");
+    GlslSource b = readGlsl("int f(int i)\n{ return   0; }\n");
+    EXPECT_EQ(a.functions["f"].body, b.functions["f"].body);
+}
+
+TEST(GroupScore, StiffGroupsAreAllOrNothingAndAFailingGroupCostsAtLeastItsFloor) {
+    TestSpec spec;
+    spec.name = "f", spec.points = 10;
+    spec.groups = {CaseGroup{"ordinary", 0.6, false, "", 0}, CaseGroup{"stiff", 0.4, true, "", 0}};
+    std::vector<FunctionCase> cases(20);
+    for (size_t i = 0; i < cases.size(); ++i) cases[i].group = i < 10 ? "ordinary" : "stiff";
+    FunctionCheck check;
+    check.total = 20;
+    check.caseWrong.assign(20, false);
+    check.caseError.assign(20, 0);
+    EXPECT_DOUBLE_EQ(scoreFunction(spec, cases, check).points, 10);
+    check.caseWrong[15] = true;  // one stiff case: the whole 0.4 goes
+    EXPECT_DOUBLE_EQ(scoreFunction(spec, cases, check).points, 6);
+    check.caseWrong[15] = false;
+    check.caseWrong[0] = true;  // one of ten ordinary: 90% right, partial from 50%: 0.8 of (0.6 - 0.15)
+    EXPECT_NEAR(scoreFunction(spec, cases, check).points, 10 * (0.4 + 0.8 * 0.45), 0.011);
+    for (int i = 0; i < 6; ++i) check.caseWrong[size_t(i)] = true;  // 40% right: below the start of partial credit
+    EXPECT_NEAR(scoreFunction(spec, cases, check).points, 4, 1e-9);
+    cases[3].group = "unlisted";
+    EXPECT_FALSE(scoreFunction(spec, cases, check).problem.empty());
+}
+
+}  // namespace
+}  // namespace texmap
