@@ -107,9 +107,13 @@ void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir
         bool timedOut = false;
         nlohmann::json e = worker.next(options.setupSeconds, timedOut);
         if (e.is_object() && e.contains("compile_error")) {
-            for (; next < plan.tests.size(); ++next)
-                out.tests.push_back(
-                    blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
+            // The compiler's message once, on the lab's first test; the others point there.
+            std::string where = plan.tests[next].id();
+            out.tests.push_back(
+                blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
+            for (++next; next < plan.tests.size(); ++next)
+                out.tests.push_back(blank(lab, plan.tests[next], Verdict::CompileError,
+                                          "the lab's files do not compile: the compiler's message is under " + where));
             return;
         }
         if (!e.is_object() || !e.contains("ready")) {

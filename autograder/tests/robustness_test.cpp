@@ -33,11 +33,17 @@ TEST(Robustness, CompileErrorScoresThatLabZeroWithFileAndLineAndOthersStillGrade
     std::string text = test::readFile(sub.path + "/01-filters/filters.glsl");
     size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(text.find("sizee")), '\n'));
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
-    for (const TestResult* t : ofLab(r, "01-filters")) {
+    std::vector<const TestResult*> lab1 = ofLab(r, "01-filters");
+    ASSERT_FALSE(lab1.empty());
+    // Once, with the file and line, on the lab's first test; the others point there.
+    EXPECT_NE(lab1[0]->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
+        << lab1[0]->output;
+    for (const TestResult* t : lab1) {
         EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
         EXPECT_EQ(t->score, 0);
-        EXPECT_NE(t->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
-            << t->output;
+        if (t != lab1[0]) {
+            EXPECT_EQ(t->output, "the lab's files do not compile: the compiler's message is under " + lab1[0]->id);
+        }
         EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos)
             << "the private copy's path leaked: " << t->output;
     }
