@@ -57,15 +57,18 @@ static int mutants(const GradeOptions& options) {
     std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
                 solution.maxScore());
     fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
+    // The solution with a change list applied, graded as that lab's submission.
+    auto gradeChanged = [&](const Lab& lab, const Mistake& m) {
+        fs::remove_all(tmp);
+        writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / lab.id).string());
+        GradeOptions o = options;
+        o.labs = {lab.id};
+        return gradeSubmission(tmp.string(), o);
+    };
     for (const TestPlan& plan : loadPlans(projectRoot())) {
         const Lab& lab = findLab(plan.lab);
         for (const Mistake& m : loadMistakes(lab)) {
-            // The mistaken files, graded as that lab's submission.
-            fs::remove_all(tmp);
-            writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / lab.id).string());
-            GradeOptions o = options;
-            o.labs = {lab.id};
-            GradeResult r = gradeSubmission(tmp.string(), o);
+            GradeResult r = gradeChanged(lab, m);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
@@ -90,11 +93,7 @@ static int mutants(const GradeOptions& options) {
     for (const TestPlan& plan : loadPlans(projectRoot())) {
         const Lab& lab = findLab(plan.lab);
         for (const Mistake& v : loadVariants(lab)) {
-            fs::remove_all(tmp);
-            writeMistake(lab, v, shaderDir(lab, true, ""), (tmp / lab.id).string());
-            GradeOptions o = options;
-            o.labs = {lab.id};
-            GradeResult r = gradeSubmission(tmp.string(), o);
+            GradeResult r = gradeChanged(lab, v);
             variants++;
             bool full = r.score() == r.maxScore();
             accepted += full;
@@ -153,6 +152,10 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     grade->add_option("--lab", g->options.labs, "Grade only this lab (repeatable)");
     grade->add_option("--memory-limit", g->options.memoryLimitMiB, "Address space per grading worker, MiB")
         ->check(CLI::Range(64.0, 65536.0));
+    grade
+        ->add_option("--lod-shift", g->options.lodShift,
+                     "Add this to every texture's LOD bias in image tests (a robustness check for instructors)")
+        ->check(CLI::Range(-1.0, 1.0));
     grade->add_option("--backend", g->options.backend, "Headless backend")
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     grade->get_option("--solution")->excludes("--shaders");

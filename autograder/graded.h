@@ -35,7 +35,9 @@ std::string goldenFor(const Lab& lab, const std::string& scene, int step);
 // "plane.png", or "plane@5.png" for an entry that names its step.
 std::string goldenFile(const TestSpec& test);
 std::string goldenPath(const std::string& lab, const TestSpec& test);
-// Renders in the grader's format.
-OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, Program& program);
+// Renders in the grader's format; `lodShift` is added to every texture's
+// LOD bias (the hardware's lambda and the lab's own alike), to check that a
+// grade does not hang on one renderer's LOD rounding.
+OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, Program& program, float lodShift = 0);
 
 }  // namespace texmap

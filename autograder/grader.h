@@ -33,6 +33,7 @@ struct GradeOptions {
     bool matchMistakes = true;
     double memoryLimitMiB = 4096;
     double setupSeconds = 30;  // context creation and compiling, per worker
+    float lodShift = 0;        // added to every texture's LOD bias in image tests (graded.h)
 };
 
 struct GradeResult {

@@ -131,7 +131,7 @@ class Worker {
         if (!fs::is_regular_file(g.goldenPath))
             return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
         OIIO::ImageBuf golden = loadImage(g.goldenPath);
-        OIIO::ImageBuf yours = renderGraded(g, lab_, program_);
+        OIIO::ImageBuf yours = renderGraded(g, lab_, program_, options_.lodShift);
         ImageComparison c = compareImages(yours, golden, s.fail);
         bool ok = passes(c, s.failPercent, s.hardFail);
         TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");

@@ -43,6 +43,23 @@ TEST(SolutionGrade, EarnsFullMarksWith128BitVectors) {
     EXPECT_EQ(r.score(), r.maxScore()) << failures(r);
 }
 
+TEST(SolutionGrade, ALodShiftReachesTheRenderedImages) {
+    // --lod-shift moves lambda for the hardware and the lab's own sampler
+    // alike; a whole level's shift must show in the images that minify.
+    GradeOptions o;
+    o.labs = {"01-filters"};
+    o.lodShift = 1.0f;
+    GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/solutions", o);
+    bool planeFails = false;
+    for (const auto& t : r.tests) {
+        if (t.id == "image:plane") planeFails = t.verdict == Verdict::Fail;
+        if (t.kind == "function") {
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << " is no image: no shift there";
+        }
+    }
+    EXPECT_TRUE(planeFails);
+}
+
 TEST(StubGrade, UntouchedStubsScoreNothingAndSaySo) {
     GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/labs", GradeOptions{});
     ASSERT_FALSE(r.tests.empty());
