@@ -183,14 +183,6 @@ FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase
     return score;
 }
 
-std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
-                                        const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit) {
-    std::vector<std::string> lines;
-    for (size_t i = 0; i < cases.size() && int(lines.size()) < limit; ++i)
-        if (check.caseWrong[i]) lines.push_back(caseLine(suite, cases[i], outputs[i]));
-    return lines;
-}
-
 nlohmann::json recordWrongOutputs(const std::vector<Outputs>& outputs, const FunctionCheck& check) {
     nlohmann::json wrong = nlohmann::json::array();
     for (size_t i = 0; i < outputs.size() && wrong.size() < 32; ++i)

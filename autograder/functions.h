@@ -96,9 +96,7 @@ struct FunctionScore {
 // cases is above spec.partialFrom.
 FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase>& cases, const FunctionCheck& check);
 
-// "CALL returned X, expected Y" for up to `limit` wrong cases.
-std::vector<std::string> wrongCaseLines(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
-                                        const std::vector<Outputs>& outputs, const FunctionCheck& check, int limit);
+// "CALL returned X, expected Y".
 std::string caseLine(const FunctionSuite& suite, const FunctionCase& c, const Outputs& got);
 
 // A known mistake's outputs on its first wrong cases (at most 32):

@@ -27,17 +27,17 @@ nlohmann::json recordStubs(const Lab& lab) {
 SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::string& shaderDir,
                            const nlohmann::json& stubs) {
     SourceFindings found;
-    GlslSource student = readGlsl(readAll(shaderDir, lab.studentFiles));
+    // The lab's own helpers count too (a student may call one that samples);
+    // the student's files come last, so their definitions are the ones kept.
+    GlslSource all = readGlsl(readAll(lab.folder(), lab.libraryFiles) + readAll(shaderDir, lab.studentFiles));
     std::map<std::string, std::string> taskOf;  // function -> task
     for (auto& [task, entry] : stubs.items()) {
         std::string function = entry.value("function", "");
         taskOf[function] = task;
-        auto f = student.functions.find(function);
-        if (f != student.functions.end() && hashBytes(f->second.body) == entry.value("stub", ""))
+        auto f = all.functions.find(function);
+        if (f != all.functions.end() && hashBytes(f->second.body) == entry.value("stub", ""))
             found.unwritten[task] = function;
     }
-    // The lab's own helpers count too: a student may call one that samples.
-    GlslSource all = readGlsl(readAll(lab.folder(), lab.libraryFiles) + readAll(shaderDir, lab.studentFiles));
     for (const LabRule& rule : plan.rules) {
         std::set<std::string> forbid(rule.forbid.begin(), rule.forbid.end());
         for (const std::string& function : rule.functions) {

@@ -96,7 +96,8 @@ TEST(Probe, CarriesMatricesPointsAndOutParameters) {
                             [] { return std::vector<FunctionCase>{}; });
     std::vector<Outputs> out = run(s, cases);
     FunctionCheck check = checkOutputs(s, cases, out, 0);
-    EXPECT_EQ(check.wrong, 0) << wrongCaseLines(s, cases, out, check, 1).front();
+    EXPECT_EQ(check.wrong, 0) << caseLine(s, cases[size_t(std::max(0L, check.firstWrong()))],
+                                          out[size_t(std::max(0L, check.firstWrong()))]);
     EXPECT_EQ(check.total, 150);
 }
 
@@ -118,7 +119,8 @@ TEST(Probe, CarriesIntegersBoolsAndInoutParameters) {
         suite("void bend(vec3 v, inout vec3 n, ivec2 k, bool flip, mat3 m, out float len, out ivec3 code)", nullptr);
     std::vector<Outputs> out = run(s, cases);
     FunctionCheck check = checkOutputs(s, cases, out, 1e-5);
-    EXPECT_EQ(check.wrong, 0) << wrongCaseLines(s, cases, out, check, 1).front();
+    EXPECT_EQ(check.wrong, 0) << caseLine(s, cases[size_t(std::max(0L, check.firstWrong()))],
+                                          out[size_t(std::max(0L, check.firstWrong()))]);
     EXPECT_EQ(s.showOutputs(out[0]), "n = (5.5, -38, 1), len = -1720, code = (-40, 43, -83)");
 }
 
@@ -134,7 +136,7 @@ TEST(Probe, AWrongAnswerIsSeenInEveryOutput) {
     std::vector<Outputs> out = run(s, cases);
     FunctionCheck check = checkOutputs(s, cases, out, 1e-6);
     EXPECT_EQ(check.caseWrong, (std::vector<bool>{false, true, true}));
-    EXPECT_EQ(wrongCaseLines(s, cases, out, check, 5).size(), 2u);
+    EXPECT_EQ(check.wrong, 2);
 }
 
 }  // namespace
