@@ -27,24 +27,39 @@ struct Pixels {
     const float* at(int x, int y) const { return &v[(size_t(y) * size_t(w) + size_t(x)) * 4]; }
 };
 
-// Largest channel difference; NaN against anything counts as the worst error.
-double pixelError(const float* a, const float* b) {
+// Largest channel distance from a to the interval [low, high]; NaN against
+// anything counts as the worst error.
+double pixelError(const float* a, const float* low, const float* high) {
     double e = 0;
     for (int c = 0; c < 4; ++c) {
-        double d = std::fabs(double(a[c]) - double(b[c]));
-        if (!std::isfinite(d)) return 1e9;
+        double v = a[c], lo = std::min(low[c], high[c]), hi = std::max(low[c], high[c]);
+        double d = std::max({0.0, lo - v, v - hi});
+        if (!std::isfinite(d) || std::isnan(v) || std::isnan(lo) || std::isnan(hi)) return 1e9;
         e = std::max(e, d);
     }
     return e;
 }
 
-double bestInNeighbourhood(const Pixels& from, const Pixels& to, int x, int y) {
+// Yours at (x, y) against the golden interval at the best neighbour.
+double bestGoldenNear(const Pixels& yours, const Pixels& low, const Pixels& high, int x, int y) {
     double best = 1e9;
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             int nx = x + dx, ny = y + dy;
-            if (nx < 0 || ny < 0 || nx >= to.w || ny >= to.h) continue;
-            best = std::min(best, pixelError(from.at(x, y), to.at(nx, ny)));
+            if (nx < 0 || ny < 0 || nx >= low.w || ny >= low.h) continue;
+            best = std::min(best, pixelError(yours.at(x, y), low.at(nx, ny), high.at(nx, ny)));
+        }
+    return best;
+}
+
+// The golden interval at (x, y) against the best neighbour of yours.
+double bestYoursNear(const Pixels& yours, const Pixels& low, const Pixels& high, int x, int y) {
+    double best = 1e9;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            int nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= yours.w || ny >= yours.h) continue;
+            best = std::min(best, pixelError(yours.at(nx, ny), low.at(x, y), high.at(x, y)));
         }
     return best;
 }
@@ -52,9 +67,14 @@ double bestInNeighbourhood(const Pixels& from, const Pixels& to, int x, int y) {
 }  // namespace
 
 ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, double fail) {
+    return compareImages(yours, golden, golden, fail);
+}
+
+ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& low, const OIIO::ImageBuf& high,
+                              double fail) {
     ImageComparison c;
-    Pixels a(yours), b(golden);
-    if (a.w != b.w || a.h != b.h) {
+    Pixels a(yours), b(low), h(high);
+    if (a.w != b.w || a.h != b.h || h.w != b.w || h.h != b.h) {
         c.sizeMismatch = true;
         c.failed = c.pixels = 1;
         c.maxError = c.maxNeighbourhoodError = 1;
@@ -64,12 +84,11 @@ ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf&
     double sum = 0, sumSquares = 0;
     for (int y = 0; y < a.h; ++y)
         for (int x = 0; x < a.w; ++x) {
-            double plain = pixelError(a.at(x, y), b.at(x, y));
+            double plain = pixelError(a.at(x, y), b.at(x, y), h.at(x, y));
             if (plain >= 1e9) c.nonFinite++, plain = 1;
             sum += plain, sumSquares += plain * plain;
             c.maxError = std::max(c.maxError, plain);
-            double e =
-                plain <= fail ? plain : std::max(bestInNeighbourhood(a, b, x, y), bestInNeighbourhood(b, a, x, y));
+            double e = plain <= fail ? plain : std::max(bestGoldenNear(a, b, h, x, y), bestYoursNear(a, b, h, x, y));
             if (e > c.maxNeighbourhoodError) c.maxNeighbourhoodError = e, c.worstX = x, c.worstY = y;
             if (e > fail) c.failed++;
         }

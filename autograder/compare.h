@@ -2,7 +2,8 @@
 //
 // Each pixel's error is the largest channel difference, taken as the
 // smallest over the pixel's 3x3 neighbourhood in the other image, both ways
-// (yours against the golden and the golden against yours). A rasteriser
+// (yours against the golden and the golden against yours). The golden may be
+// an interval per channel, an envelope, rather than one value. A rasteriser
 // that moves a triangle edge by one pixel therefore costs nothing, while a
 // wrong colour anywhere, or a shift of more than a pixel, still counts.
 // Then, as idiff does: a pixel fails above `fail`; the image fails when more
@@ -23,6 +24,10 @@ struct ImageComparison {
 };
 
 ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, double fail);
+// Against a golden envelope: each channel may lie anywhere in [low, high]
+// (the solution rendered with lambda shifted both ways, graded.h).
+ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& low, const OIIO::ImageBuf& high,
+                              double fail);
 bool passes(const ImageComparison& c, double failPercent, double hardFail);
 
 // |yours - golden| * gain, clamped, RGB: the report's difference image.

@@ -49,6 +49,18 @@ static std::string publicPlan(const std::string& path, int& hidden, std::set<std
     return out.str();
 }
 
+// The golden a file under golden/<lab>/ belongs to: itself, or for an LOD
+// envelope (lod/<golden>-low.png, -high.png) the golden it bounds.
+static std::string goldenOf(const fs::path& rel) {
+    std::string name = rel.filename().string();
+    if (rel.parent_path().filename() != "lod") return name;
+    for (const char* side : {"-low.png", "-high.png"}) {
+        size_t n = std::string(side).size();
+        if (name.size() > n && name.compare(name.size() - n, n, side) == 0) return name.substr(0, name.size() - n) + ".png";
+    }
+    return name;
+}
+
 ExportSummary exportStudent(const std::string& outDir) {
     const fs::path root = fs::canonical(projectRoot());
     fs::path out = fs::absolute(outDir);
@@ -71,7 +83,7 @@ ExportSummary exportStudent(const std::string& outDir) {
         }
         if (it->is_directory()) continue;
         std::string relative = rel.string();
-        if (relative.rfind("autograder/golden/", 0) == 0 && hiddenGoldens.count(rel.filename().string())) continue;
+        if (relative.rfind("autograder/golden/", 0) == 0 && hiddenGoldens.count(goldenOf(rel))) continue;
         // Known mistakes and their signatures stay with the instructor.
         if (relative.rfind("autograder/golden/", 0) == 0 &&
             (relative.find("/mistakes/") != std::string::npos || rel.filename() == "mistakes.json"))

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <OpenImageIO/imagebufalgo.h>
+
 #include <nlohmann/json.hpp>
 
 #include "compare.h"
@@ -57,9 +59,10 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
         Program program = loadProgram(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
         for (const TestSpec& t : plan.tests) {
             if (t.kind == "image") {
-                OIIO::ImageBuf image = renderGraded(gradedRender(lab, t), lab, program);
-                if (passes(compareImages(image, loadImage(goldenPath(lab.id, t)), t.fail), t.failPercent, t.hardFail))
-                    continue;
+                GradedRender g = gradedRender(lab, t);
+                OIIO::ImageBuf image = renderGraded(g, lab, program);
+                GoldenImages golden = loadGolden(g);
+                if (passes(compareImages(image, golden.low, golden.high, t.fail), t.failPercent, t.hardFail)) continue;
                 saveImage(image, mistakeImagePath(lab.id, m.name, t));
                 sig["fails"].push_back(t.id());
                 count++;
@@ -81,6 +84,22 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
     writeFileAtomic(signaturesPath(lab.id), nlohmann::json{{"lab", lab.id}, {"mistakes", all}}.dump(1) + "\n");
 }
 
+// Per channel the smallest and the largest of the golden and the solution's
+// renders with lambda shifted (graded.h); written only where a shift changes
+// a pixel at 8 bits.
+static void writeEnvelope(const GradedRender& g, const Lab& lab, Program& program, const OIIO::ImageBuf& golden) {
+    OIIO::ImageBuf low = golden, high = golden;
+    for (float shift : kLodEnvelopeShifts) {
+        OIIO::ImageBuf shifted = renderGraded(g, lab, program, shift);
+        low = OIIO::ImageBufAlgo::min(low, shifted);
+        high = OIIO::ImageBufAlgo::max(high, shifted);
+    }
+    OIIO::ImageBufAlgo::CompareResults spread = OIIO::ImageBufAlgo::compare(low, high, 0.5f / 255, 1.0f);
+    if (spread.nfail == 0) return;
+    saveImage(low, envelopePath(lab.id, g.test, "low"));
+    saveImage(high, envelopePath(lab.id, g.test, "high"));
+}
+
 int makeGoldens(const std::string& backend, const std::vector<std::string>& labs) {
     auto context = createHeadless(parseBackend(backend));
     int count = 0;
@@ -89,6 +108,7 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
         const Lab& lab = findLab(plan.lab);
         std::string solution = shaderDir(lab, true, "");
         Program program = loadProgram(lab.programFiles(solution));
+        fs::remove_all(projectRoot() + "/autograder/golden/" + lab.id + "/lod");
         nlohmann::json manifest = {{"lab", lab.id},
                                    {"renderer", context->info().renderer},
                                    {"shader_hash", shaderHash(lab, solution)},
@@ -100,6 +120,7 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
             if (long bad = countNonFinite(image))
                 throw Error(where(g.scenePath) + "the solution renders " + std::to_string(bad) + " NaN/Inf pixels");
             saveImage(image, g.goldenPath);
+            writeEnvelope(g, lab, program, image);
             manifest["images"][goldenFile(t)] = {{"scene", t.name},
                                                  {"step", g.step},
                                                  {"scene_hash", sceneHash(g.scenePath)},

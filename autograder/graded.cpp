@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "image.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -18,8 +19,25 @@ std::string goldenPath(const std::string& lab, const TestSpec& t) {
     return projectRoot() + "/autograder/golden/" + lab + "/" + goldenFile(t);
 }
 
+std::string envelopePath(const std::string& lab, const TestSpec& t, const std::string& side) {
+    std::string file = goldenFile(t);
+    return projectRoot() + "/autograder/golden/" + lab + "/lod/" + file.substr(0, file.size() - 4) + "-" + side +
+           ".png";
+}
+
+GoldenImages loadGolden(const GradedRender& g) {
+    GoldenImages out;
+    out.image = loadImage(g.goldenPath);
+    std::string low = envelopePath(g.lab, g.test, "low"), high = envelopePath(g.lab, g.test, "high");
+    bool envelope = fs::is_regular_file(low) && fs::is_regular_file(high);
+    out.low = envelope ? loadImage(low) : out.image;
+    out.high = envelope ? loadImage(high) : out.image;
+    return out;
+}
+
 GradedRender gradedRender(const Lab& lab, const TestSpec& test) {
     GradedRender g;
+    g.lab = lab.id;
     g.name = test.name;
     g.scenePath = lab.scenePath(test.name);
     g.scene = loadScene(g.scenePath);
@@ -43,6 +61,7 @@ GradedRender gradedRender(const Lab& lab, const std::string& scene, int step) {
         }
     }
     GradedRender g;
+    g.lab = lab.id;
     g.name = name;
     g.scenePath = path;
     g.scene = loadScene(g.scenePath);

@@ -16,6 +16,7 @@
 namespace texmap {
 
 struct GradedRender {
+    std::string lab;   // the lab's id
     std::string name;  // the scene's name in the lab's scenes/
     std::string scenePath, goldenPath;
     Scene scene;
@@ -35,6 +36,18 @@ std::string goldenFor(const Lab& lab, const std::string& scene, int step);
 // "plane.png", or "plane@5.png" for an entry that names its step.
 std::string goldenFile(const TestSpec& test);
 std::string goldenPath(const std::string& lab, const TestSpec& test);
+// The golden's LOD envelope: the solution rendered again with lambda shifted
+// by each of these, and per channel the smallest and the largest value of
+// all the renders kept as two more images. A renderer whose LOD rounding
+// differs from llvmpipe's by up to 0.1 still lands inside it.
+inline constexpr float kLodEnvelopeShifts[] = {-0.1f, -0.05f, 0.05f, 0.1f};
+struct GoldenImages {
+    OIIO::ImageBuf image, low, high;  // low and high are the image itself where no shift changes a pixel
+};
+// golden/<lab>/lod/<scene>[@step]-low.png and -high.png; `side` is "low" or "high".
+std::string envelopePath(const std::string& lab, const TestSpec& test, const std::string& side);
+GoldenImages loadGolden(const GradedRender& g);
+
 // Renders in the grader's format; `lodShift` is added to every texture's
 // LOD bias (the hardware's lambda and the lab's own alike), to check that a
 // grade does not hang on one renderer's LOD rounding.

@@ -130,9 +130,10 @@ class Worker {
         const int step = g.step;
         if (!fs::is_regular_file(g.goldenPath))
             return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
-        OIIO::ImageBuf golden = loadImage(g.goldenPath);
+        GoldenImages goldens = loadGolden(g);
+        const OIIO::ImageBuf& golden = goldens.image;
         OIIO::ImageBuf yours = renderGraded(g, lab_, program_, options_.lodShift);
-        ImageComparison c = compareImages(yours, golden, s.fail);
+        ImageComparison c = compareImages(yours, goldens.low, goldens.high, s.fail);
         bool ok = passes(c, s.failPercent, s.hardFail);
         TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");
         r.metrics = {{"failed_percent", c.failedPercent()},

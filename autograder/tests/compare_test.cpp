@@ -50,6 +50,25 @@ TEST(Compare, NaNPixelsAlwaysFail) {
     EXPECT_FALSE(passes(c, 100, 1e9));
 }
 
+TEST(Compare, AnEnvelopeAcceptsEveryValueBetweenItsBoundsAndNoMore) {
+    // The golden as an interval: grey 0.4 to 0.6 everywhere.
+    auto flat = [](float v) {
+        OIIO::ImageBuf image(OIIO::ImageSpec(8, 8, 4, OIIO::TypeDesc::FLOAT));
+        const float p[4] = {v, v, v, 1};
+        OIIO::ImageBufAlgo::fill(image, p);
+        return image;
+    };
+    OIIO::ImageBuf low = flat(0.4f), high = flat(0.6f);
+    for (float inside : {0.4f, 0.5f, 0.6f}) {
+        EXPECT_EQ(compareImages(flat(inside), low, high, 0.02).maxNeighbourhoodError, 0) << inside;
+    }
+    ImageComparison above = compareImages(flat(0.65f), low, high, 0.02);
+    EXPECT_NEAR(above.maxNeighbourhoodError, 0.05, 1e-6) << "the distance to the nearer bound";
+    EXPECT_EQ(above.failed, 64);
+    EXPECT_NEAR(compareImages(flat(0.3f), low, high, 0.02).maxNeighbourhoodError, 0.1, 1e-6);
+    EXPECT_NEAR(compareImages(flat(0.3f), high, low, 0.02).maxNeighbourhoodError, 0.1, 1e-6) << "bounds in any order";
+}
+
 TEST(Compare, SizeMismatchFails) {
     OIIO::ImageBuf small(OIIO::ImageSpec(16, 32, 4, OIIO::TypeDesc::FLOAT));
     ImageComparison c = compareImages(small, triangle(0), 0.02);

@@ -42,6 +42,8 @@ TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {
     for (const auto& plan : loadPlans(out))
         for (const auto& t : plan.tests) EXPECT_TRUE(t.isPublic()) << plan.lab << " " << t.id();
     EXPECT_FALSE(fs::exists(out + "/autograder/golden/02-faces/seam-closeup@5.png")) << "a hidden test's golden";
+    EXPECT_FALSE(fs::exists(out + "/autograder/golden/02-faces/lod/seam-closeup@5-low.png")) << "its LOD envelope";
+    EXPECT_TRUE(fs::exists(out + "/autograder/golden/02-faces/lod/seam-fixed-low.png")) << "a visible test's envelope";
     // No line that only the solutions have may appear anywhere in the export.
     std::set<std::string> secret;
     for (const auto& lab : fs::directory_iterator(kRoot + "/solutions"))

@@ -60,6 +60,17 @@ TEST(SolutionGrade, ALodShiftReachesTheRenderedImages) {
     EXPECT_TRUE(planeFails);
 }
 
+TEST(SolutionGrade, LambdaShiftedByFiveHundredthsChangesNoGrade) {
+    // Another renderer's LOD rounding, played by shifting every lambda by
+    // +-0.05: the goldens' LOD envelope (graded.h) must absorb it.
+    for (float shift : {-0.05f, 0.05f}) {
+        GradeOptions o;
+        o.lodShift = shift;
+        GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/solutions", o);
+        EXPECT_EQ(r.score(), r.maxScore()) << "lambda shifted by " << shift << "\n" << failures(r);
+    }
+}
+
 TEST(StubGrade, UntouchedStubsScoreNothingAndSaySo) {
     GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/labs", GradeOptions{});
     ASSERT_FALSE(r.tests.empty());
