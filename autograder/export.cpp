@@ -56,7 +56,8 @@ static std::string goldenOf(const fs::path& rel) {
     if (rel.parent_path().filename() != "lod") return name;
     for (const char* side : {"-low.png", "-high.png"}) {
         size_t n = std::string(side).size();
-        if (name.size() > n && name.compare(name.size() - n, n, side) == 0) return name.substr(0, name.size() - n) + ".png";
+        if (name.size() > n && name.compare(name.size() - n, n, side) == 0)
+            return name.substr(0, name.size() - n) + ".png";
     }
     return name;
 }

@@ -2,10 +2,10 @@
 
 #include <unistd.h>
 
+#include <OpenImageIO/imagebufalgo.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <nlohmann/json.hpp>
 
