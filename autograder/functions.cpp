@@ -96,11 +96,12 @@ long FunctionCheck::firstWrong() const {
 }
 
 // The largest difference of a case's outputs from what it expects; NaN and
-// infinity count as infinitely far.
+// an infinity not expected count as infinitely far.
 static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods, bool& finite) {
     double worst = 0;
     finite = true;
     for (size_t k = 0; k < want.size() && k < got.size(); ++k) {
+        if (got[k] == want[k]) continue;  // also an infinity the contract asks for
         if (!std::isfinite(got[k])) finite = false;
         double d = std::fabs(got[k] - want[k]), p = k < periods.size() ? periods[k] : 0;
         if (p > 0) d = got[k] < 0 || got[k] >= p ? INFINITY : std::min(std::fmod(d, p), p - std::fmod(d, p));
@@ -142,7 +143,7 @@ static double inputSize(const FunctionCase& c) {
 FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase>& cases, const FunctionCheck& check) {
     FunctionScore score;
     std::vector<CaseGroup> groups = spec.groups;
-    if (groups.empty()) groups.push_back(CaseGroup{"all cases", 1, false, "", 0});
+    if (groups.empty()) groups.push_back(CaseGroup{"all cases", 1, false, "", {}, 0});
     for (const CaseGroup& g : groups) {
         GroupResult r;
         r.name = g.name, r.hint = g.hint, r.stiff = g.stiff, r.share = g.share;

@@ -86,6 +86,8 @@ TestPlan loadPlan(const std::string& path) {
             if (s.uses.empty() && !s.task.empty()) s.uses = {s.task};
             for (const std::string& u : s.uses)
                 if (!isTaskId(u)) failAt(t->source(), "uses must list task ids such as \"L1.3\"");
+            s.contract = strings(t, "contract", failAt);
+            s.advice = strings(t, "advice", failAt);
             s.partialFrom = (*t)["partial_from"].value_or(s.partialFrom);
             s.failCost = (*t)["fail_cost"].value_or(s.failCost);
             if (const toml::array* groups = (*t)["group"].as_array()) {
@@ -99,9 +101,10 @@ TestPlan loadPlan(const std::string& path) {
                     c.share = (*gt)["share"].value_or(0.0);
                     c.stiff = (*gt)["stiff"].value_or(false);
                     c.hint = (*gt)["hint"].value_or(std::string());
+                    c.contract = strings(gt, "contract", failAt);
                     if (c.name.empty() || !(c.share > 0)) failAt(gt->source(), "a group needs a name and a share > 0");
                     for (auto&& [key, value] : *gt) {
-                        static const std::vector<std::string> known = {"name", "share", "stiff", "hint"};
+                        static const std::vector<std::string> known = {"name", "share", "stiff", "hint", "contract"};
                         if (std::find(known.begin(), known.end(), std::string(key.str())) == known.end())
                             failAt(key.source(), "unknown key '" + std::string(key.str()) + "' in a group");
                     }
@@ -119,7 +122,7 @@ TestPlan loadPlan(const std::string& path) {
                 static const std::vector<std::string> known = {
                     "scene", "name",        "step",         "points",    "visibility", "time_limit",
                     "fail",  "failpercent", "hardfail",     "tolerance", "hint",       "task",
-                    "uses",  "group",       "partial_from", "fail_cost"};
+                    "uses",  "group",       "partial_from", "fail_cost", "contract",   "advice"};
                 if (std::find(known.begin(), known.end(), std::string(key.str())) == known.end())
                     failAt(key.source(), "unknown key '" + std::string(key.str()) + "'");
             }

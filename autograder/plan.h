@@ -16,6 +16,10 @@ struct CaseGroup {
     double share = 0;    // of the test's points; a plan's shares add up to 1
     bool stiff = false;  // all or nothing
     std::string hint;    // shown when this group fails
+    // The clauses of the task's contract (the comment above the stub) these
+    // cases test, each quoted as a phrase of its sentence (tasks.h checks
+    // that every sentence has one).
+    std::vector<std::string> contract;
     int line = 0;
 };
 
@@ -50,6 +54,10 @@ struct TestSpec {
     // least `failCost` of the test (or all of its share, if smaller)
     std::vector<CaseGroup> groups;
     double partialFrom = 0.5, failCost = 0.15;
+    // Contract phrases an image test checks (as a group's `contract`), and
+    // phrases of sentences that advise rather than promise ("GLSL matrices
+    // are built column by column"), which no case can test.
+    std::vector<std::string> contract, advice;
     int line = 0;            // in the plan file, for messages
     std::string id() const;  // "image:plane" or "function:wrapIndex"
     bool isPublic() const { return visibility == "visible"; }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include "files.h"
@@ -22,25 +23,97 @@ static std::string relative(const std::string& path) {
     return fs::relative(path, projectRoot()).string();
 }
 
-// The stub's tags: the first `TODO(Lx.y)` of each id, and the function
-// defined after it.
+static std::string collapse(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        bool space = std::isspace(static_cast<unsigned char>(c));
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : c;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
+std::vector<ContractSentence> contractSentences(const std::vector<std::string>& lines, int firstLine) {
+    std::vector<ContractSentence> out;
+    ContractSentence current;
+    auto finish = [&] {
+        current.text = collapse(current.text);
+        if (!current.text.empty()) out.push_back(current);
+        current = ContractSentence{};
+    };
+    for (size_t k = 0; k < lines.size(); ++k) {
+        const std::string& line = lines[k];
+        int n = firstLine + int(k);
+        bool formula = line.rfind("  ", 0) == 0;  // "//   u = atan(x, z) / (2 pi), ..."
+        if (formula) finish();
+        for (size_t i = 0; i < line.size(); ++i) {
+            if (current.text.find_first_not_of(' ') == std::string::npos) current.line = n;
+            current.text += line[i];
+            bool end = (line[i] == '.' || line[i] == ';') && (i + 1 == line.size() || line[i + 1] == ' ');
+            if (end) finish();
+        }
+        current.text += ' ';
+        if (formula) finish();
+    }
+    finish();
+    return out;
+}
+
+std::vector<std::string> contractProblems(const Task& task, const std::vector<TestSpec>& tests) {
+    struct Quote {
+        std::string phrase, where;
+        bool found = false;
+    };
+    std::vector<Quote> quotes;
+    for (const TestSpec& s : tests) {
+        if (s.task != task.id) continue;
+        for (const CaseGroup& g : s.groups)
+            for (const std::string& p : g.contract) quotes.push_back({collapse(p), s.id() + " group \"" + g.name + "\""});
+        for (const std::string& p : s.contract) quotes.push_back({collapse(p), s.id()});
+        for (const std::string& p : s.advice) quotes.push_back({collapse(p), s.id() + " advice"});
+    }
+    std::vector<std::string> problems;
+    for (const ContractSentence& c : task.contract) {
+        bool covered = false;
+        for (Quote& q : quotes)
+            if (!q.phrase.empty() && c.text.find(q.phrase) != std::string::npos) covered = q.found = true;
+        if (!covered)
+            problems.push_back(task.file + ":" + std::to_string(c.line) + ": " + task.id + "'s contract says \"" +
+                               c.text + "\", and no case group, image test or advice in the plan quotes it");
+    }
+    for (const Quote& q : quotes)
+        if (!q.found)
+            problems.push_back(task.id + ": " + q.where + " quotes \"" + q.phrase + "\", which is not in the contract in " +
+                               task.file);
+    return problems;
+}
+
+// The stub's tags: the first `TODO(Lx.y)` of each id, the comment after it
+// (the contract) and the function defined after that.
 static void readStubs(const Lab& lab, std::vector<Task>& tasks) {
     const std::regex tag("TODO\\((L[0-9]+\\.[0-9]+)\\)"), definition("^\\w+\\s+(\\w+)\\s*\\(");
     for (const std::string& file : lab.studentFiles) {
         std::string path = lab.folder() + "/" + file;
         std::ifstream in(path);
         Task* open = nullptr;
-        int n = 0;
+        std::vector<std::string> comment;
+        int n = 0, commentLine = 0;
         for (std::string line; std::getline(in, line);) {
             ++n;
             std::smatch m;
             if (std::regex_search(line, m, tag)) {
                 bool known = false;
                 for (const Task& t : tasks) known |= t.id == m[1];
-                if (!known)
-                    tasks.push_back(Task{m[1], "", relative(path), 0, "", "", 0, {}, {}, {}, ""}), open = &tasks.back();
+                if (!known) {
+                    tasks.push_back(Task{m[1], "", relative(path), 0, "", "", 0, {}, {}, {}, "", {}});
+                    open = &tasks.back(), comment.clear(), commentLine = n + 1;
+                }
             } else if (open && std::regex_search(line, m, definition)) {
-                open->function = m[1], open->line = n, open = nullptr;
+                open->function = m[1], open->line = n, open->contract = contractSentences(comment, commentLine);
+                open = nullptr;
+            } else if (open && line.rfind("//", 0) == 0) {
+                comment.push_back(line.substr(line.rfind("// ", 0) == 0 ? 3 : 2));
             }
         }
     }
@@ -97,6 +170,22 @@ std::vector<std::string> taskIndexProblems(const Lab& lab) {
         bool functionTest = false;
         for (const std::string& id : t.tests) functionTest |= id.rfind("function:", 0) == 0;
         if (functionTest && t.suite.empty()) problems.push_back(who + ": a function test but no suite for it");
+        if (t.contract.empty()) problems.push_back(who + ": no contract (comment) between its tag and the function");
+    }
+    if (fs::exists(planPath(projectRoot(), lab.id))) {
+        TestPlan plan = loadPlan(planPath(projectRoot(), lab.id));
+        for (const Task& t : tasks)
+            for (std::string& p : contractProblems(t, plan.tests)) problems.push_back(lab.id + " " + p);
+        // A group that quotes a clause must have cases to test it with.
+        for (const TestSpec& s : plan.tests) {
+            const FunctionSuite* suite = s.kind == "function" ? findFunctionSuite(lab.id, s.name) : nullptr;
+            if (!suite) continue;
+            std::map<std::string, long> count;
+            for (const FunctionCase& c : suite->cases()) count[c.group]++;
+            for (const CaseGroup& g : s.groups)
+                if (!count[g.name])
+                    problems.push_back(lab.id + " " + s.id() + " group \"" + g.name + "\": the suite has no case in it");
+        }
     }
     if (fs::exists(planPath(projectRoot(), lab.id)))
         for (const TestSpec& s : loadPlan(planPath(projectRoot(), lab.id)).tests) {

@@ -7,10 +7,19 @@
 #include <vector>
 
 #include "lab.h"
+#include "plan.h"
 
 namespace texmap {
 
 bool isTaskId(const std::string& id);  // "L1.3"
+
+// One sentence of a task's contract: the comment between its TODO tag and
+// its function, split at sentence ends and semicolons, an indented line
+// (a formula) standing alone.
+struct ContractSentence {
+    std::string text;  // whitespace collapsed
+    int line = 0;      // where it starts in the student file
+};
 
 struct Task {
     std::string id;
@@ -22,7 +31,14 @@ struct Task {
     std::vector<std::string> goldens;   // golden images of those entries
     std::vector<std::string> mistakes;  // known mistakes
     std::string suite;                  // the function suite's signature, if it has one
+    std::vector<ContractSentence> contract;
 };
+
+// Splits a contract's comment lines (without "//"), numbered from `firstLine`.
+std::vector<ContractSentence> contractSentences(const std::vector<std::string>& lines, int firstLine);
+// Every sentence of the task's contract that no group, image test or advice
+// of `tests` quotes, and every quoted phrase that is in no sentence.
+std::vector<std::string> contractProblems(const Task& task, const std::vector<TestSpec>& tests);
 
 // In the order the stubs tag them.
 std::vector<Task> taskIndex(const Lab& lab);

@@ -178,7 +178,10 @@ std::vector<FunctionCase> lodCases() {
                                      {1e4f, 0, 0, 1e4f},
                                      {0, 0, 0.5f, 0.5f},
                                      {-2, -2, 2, 2},
-                                     glm::vec4(std::numeric_limits<float>::quiet_NaN())};
+                                     glm::vec4(std::numeric_limits<float>::quiet_NaN()),
+                                     {INFINITY, 0, 0, 0},
+                                     {0, -INFINITY, 0.25f, 0},
+                                     glm::vec4(INFINITY)};
     const glm::ivec2 sizes[] = {{8, 8}, {7, 5}, {1, 1}, {1024, 1}};
     for (const glm::vec4& d : derivatives)
         for (glm::ivec2 size : sizes)
@@ -189,7 +192,8 @@ std::vector<FunctionCase> lodCases() {
                 c.tolerance = 1e-4;
                 c.call = format("levelOfDetail(uvDx = (%g, %g), uvDy = (%g, %g), size = (%d, %d), bias = %g)", d.x, d.y,
                                 d.z, d.w, size.x, size.y, bias);
-                c.group = std::isnan(d.x)     ? "not-a-number footprint"
+                c.group = std::isnan(d.x)                        ? "not-a-number footprint"
+                          : std::isinf(d.x) || std::isinf(d.y) ? "infinite footprint"
                           : d == glm::vec4(0) ? "zero footprint"
                           : bias != 0         ? "with a bias"
                                               : "ordinary footprints";

@@ -124,7 +124,7 @@ TEST(GlslSource, AStubBodyIsRecognisedWhateverItsSpacing) {
 TEST(GroupScore, StiffGroupsAreAllOrNothingAndAFailingGroupCostsAtLeastItsFloor) {
     TestSpec spec;
     spec.name = "f", spec.points = 10;
-    spec.groups = {CaseGroup{"ordinary", 0.6, false, "", 0}, CaseGroup{"stiff", 0.4, true, "", 0}};
+    spec.groups = {CaseGroup{"ordinary", 0.6, false, "", {}, 0}, CaseGroup{"stiff", 0.4, true, "", {}, 0}};
     std::vector<FunctionCase> cases(20);
     for (size_t i = 0; i < cases.size(); ++i) cases[i].group = i < 10 ? "ordinary" : "stiff";
     FunctionCheck check;

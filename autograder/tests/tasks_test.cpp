@@ -60,6 +60,37 @@ scene = "closeup"
     EXPECT_TRUE(has("L1.4 (levelOfDetail): no plan entry names it"));
 }
 
+TEST(Tasks, AContractSplitsIntoSentencesAndFormulas) {
+    std::vector<ContractSentence> c = contractSentences({"Longitude of pModel, y up:", "  u = atan(x, z) / (2 pi)",
+                                                         "Normalize first; clamp anyway. At a pole", "return u = 0."},
+                                                        40);
+    ASSERT_EQ(c.size(), 5u);
+    EXPECT_EQ(c[0].text, "Longitude of pModel, y up:");
+    EXPECT_EQ(c[1].text, "u = atan(x, z) / (2 pi)");
+    EXPECT_EQ(c[1].line, 41);
+    EXPECT_EQ(c[2].text, "Normalize first;");
+    EXPECT_EQ(c[3].text, "clamp anyway.");
+    EXPECT_EQ(c[4].text, "At a pole return u = 0.");
+    EXPECT_EQ(c[4].line, 42) << "a sentence is placed where it starts";
+}
+
+TEST(Tasks, AClauseNoGroupQuotesAndAQuoteOfNoClauseAreReported) {
+    Task t;
+    t.id = "L1.1", t.file = "labs/01-filters/filters.glsl";
+    t.contract = contractSentences({"Must be right for negative i and for i >= size. For CLAMP_TO_BORDER return -1."}, 18);
+    TestSpec s;
+    s.kind = "function", s.name = "wrapIndex", s.task = "L1.1";
+    s.groups = {CaseGroup{"negative i", 1, true, "", {"Must be right for negative i", "i < -size"}, 0}};
+    std::vector<std::string> problems = contractProblems(t, {s});
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0].rfind("labs/01-filters/filters.glsl:18: L1.1's contract says \"For CLAMP_TO_BORDER", 0), 0u)
+        << problems[0];
+    EXPECT_NE(problems[1].find("group \"negative i\" quotes \"i < -size\""), std::string::npos) << problems[1];
+    s.advice = {"For CLAMP_TO_BORDER"};
+    s.groups[0].contract.pop_back();
+    EXPECT_TRUE(contractProblems(t, {s}).empty()) << "advice accounts for a sentence too";
+}
+
 TEST(Tasks, TaskIdsHaveOneForm) {
     EXPECT_TRUE(isTaskId("L1.3"));
     EXPECT_TRUE(isTaskId("L12.10"));

@@ -70,7 +70,8 @@ vec4 sampleBilinear(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
 // lambda for a pixel whose uv changes by uvDx per pixel to the right and uvDy
 // per pixel up, on a texture whose level 0 is `size` texels: log2 of the
 // larger footprint length in texels, plus `bias`. When the footprint is zero
-// (or not a number) return -1000.0, GL's default minimum.
+// (or not a number) return -1000.0, GL's default minimum. An infinite
+// footprint gives lambda = +infinity (the last level), as log2 does.
 float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias) {
     vec2 dx = uvDx * vec2(size), dy = uvDy * vec2(size);
     float rho = max(length(dx), length(dy));
