@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TEXMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# On in the developers' presets (debug, asan): a student's newer compiler
+# may warn about something new, and that must not stop their build.
+option(TEXMAP_WERROR "Treat warnings in our own code as errors" OFF)
 
 if(TEXMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -19,14 +22,21 @@ find_package(glm REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(GTest REQUIRED)
+# The tests need GoogleTest (debian-packages-test.txt); grading does not.
+find_package(GTest QUIET)
+set(TEXMAP_HAVE_TESTS ${GTest_FOUND} CACHE INTERNAL "GoogleTest found: the test programs are configured")
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-include(GoogleTest)
-enable_testing()
+if(TEXMAP_HAVE_TESTS)
+  include(GoogleTest)
+  enable_testing()
+endif()
 
-# Warnings are errors on our own code only (set per target, never on glad).
-set(TEXMAP_WARNINGS -Wall -Wextra -Werror)
+# Warnings on our own code only (set per target, never on glad).
+set(TEXMAP_WARNINGS -Wall -Wextra)
+if(TEXMAP_WERROR)
+  list(APPEND TEXMAP_WARNINGS -Werror)
+endif()
 
 # glad 2 from Debian's python3-glad, generated offline into the build tree.
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)

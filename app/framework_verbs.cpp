@@ -141,13 +141,16 @@ static void addRunVerbs(CLI::App& app, Verbs& verbs) {
     verbs.add(run, [o] { return runLab(withGoldens(*o)); });
 
     auto d = std::make_shared<RunOptions>();
-    CLI::App* demo = app.add_subcommand("demo", "Step through a lab's lecture steps with the solution, for class");
+    CLI::App* demo = app.add_subcommand(
+        "demo", "Step through a lab's lecture steps, for class: the solution, or your files where there is none");
     demo->add_option("lab", d->lab, "Lab, e.g. 01-filters")->required();
     demo->add_option("--step", d->step, "Step to show first (Left/Right move on)");
     demo->add_option("--scene", d->scene, "Scene to open first");
     demo->add_option("--screenshot-dir", d->screenshotDir, "Where the S key saves PNGs");
     verbs.add(demo, [d] {
-        d->solution = true, d->lecture = true;
+        // A student copy has no solutions/: the walk-through then runs on the student's own files.
+        d->solution = std::filesystem::is_directory(projectRoot() + "/solutions/" + d->lab);
+        d->lecture = true;
         return runLab(withGoldens(*d));
     });
 }

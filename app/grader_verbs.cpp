@@ -8,12 +8,15 @@
 #include <filesystem>
 
 #include "batch.h"
+#include "compare.h"
 #include "error.h"
 #include "export.h"
 #include "files.h"
+#include "format.h"
 #include "formats.h"
 #include "goldens.h"
 #include "grader.h"
+#include "image.h"
 #include "mistakes.h"
 #include "report_html.h"
 #include "tasks.h"
@@ -114,6 +117,34 @@ static int mutants(const GradeOptions& options) {
 }
 
 // The task index: per task, where its parts are; non-zero when one is missing.
+struct CompareArgs {
+    std::string yours, expected;
+    double fail = 0.02, failPercent = 0.5, hardFail = 1.01;  // the plans' defaults (plan.h)
+};
+
+// Two images judged as an image test judges them (compare.h).
+static int compareVerb(const CompareArgs& a) {
+    OIIO::ImageBuf yours = loadImage(a.yours), expected = loadImage(a.expected);
+    ImageComparison c = compareImages(yours, expected, a.fail);
+    if (c.sizeMismatch) {
+        std::printf("%s is %dx%d, %s is %dx%d: the sizes differ\n", a.yours.c_str(), yours.spec().width,
+                    yours.spec().height, a.expected.c_str(), expected.spec().width, expected.spec().height);
+        return 1;
+    }
+    bool ok = passes(c, a.failPercent, a.hardFail);
+    float p[4] = {0, 0, 0, 1}, q[4] = {0, 0, 0, 1};
+    yours.getpixel(c.worstX, c.worstY, p, std::min(4, yours.nchannels()));
+    expected.getpixel(c.worstX, c.worstY, q, std::min(4, expected.nchannels()));
+    std::printf("%s of pixels differ by more than %g; largest difference %.4f (hard limit %g)%s\n",
+                percentAgainstLimit(c.failedPercent(), a.failPercent).c_str(), a.fail, c.maxNeighbourhoodError,
+                a.hardFail, c.nonFinite ? format(", %ld NaN or infinite pixels", c.nonFinite).c_str() : "");
+    std::printf("at (%d, %d) from the top left: %s (%.4f, %.4f, %.4f, %.4f), %s (%.4f, %.4f, %.4f, %.4f)\n", c.worstX,
+                c.worstY, a.yours.c_str(), double(p[0]), double(p[1]), double(p[2]), double(p[3]), a.expected.c_str(),
+                double(q[0]), double(q[1]), double(q[2]), double(q[3]));
+    std::printf("%s\n", ok ? "the same, within the grader's thresholds" : "different: an image test would fail");
+    return ok ? 0 : 1;
+}
+
 static int tasks(const std::vector<std::string>& labs) {
     int problems = 0;
     for (const Lab& lab : allLabs()) {
@@ -198,9 +229,19 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     ex->add_option("outdir", *out, "An empty or new folder outside this repository")->required();
     verbs.add(ex, [out] {
         ExportSummary s = exportStudent(*out);
-        std::printf("%s: %d files, %d hidden tests left out\n", out->c_str(), s.files, s.hiddenTests);
+        std::printf("%s: %d files, %d hidden tests left out, %ld visible function-test cases recorded\n", out->c_str(),
+                    s.files, s.hiddenTests, s.recordedCases);
         return 0;
     });
+
+    auto cmp = std::make_shared<CompareArgs>();
+    CLI::App* co = app.add_subcommand("compare", "Compare two images as an image test does (exit 1 when they differ)");
+    co->add_option("yours", cmp->yours, "Your image")->required();
+    co->add_option("expected", cmp->expected, "The image to compare with")->required();
+    co->add_option("--fail", cmp->fail, "A pixel fails above this difference (0..1)");
+    co->add_option("--failpercent", cmp->failPercent, "The images differ when more than this % of pixels fail");
+    co->add_option("--hardfail", cmp->hardFail, "...or when any pixel is off by more than this");
+    verbs.add(co, [cmp] { return compareVerb(*cmp); });
 
     auto taskLabs = std::make_shared<std::vector<std::string>>();
     CLI::App* ta =

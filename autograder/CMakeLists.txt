@@ -1,8 +1,12 @@
-# Function suites register themselves: an object library keeps them linked.
+# Function suites and the references' case generators register themselves:
+# an object library keeps them linked. reference/ holds the answers and is
+# not in a student copy; there the recorded cases (cases/) stand in.
 file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cpp)
-add_library(texmap_suites OBJECT ${suite_sources} functions.cpp signature.cpp probe.cpp)
+file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+add_library(texmap_suites OBJECT ${suite_sources} ${reference_sources} functions.cpp signature.cpp probe.cpp)
 target_compile_options(texmap_suites PRIVATE ${TEXMAP_WARNINGS})
-target_include_directories(texmap_suites PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/suites)
+target_include_directories(texmap_suites PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/suites
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 target_link_libraries(texmap_suites PUBLIC texmap_framework nlohmann_json::nlohmann_json)
 
 add_library(texmap_autograder STATIC
@@ -14,6 +18,6 @@ target_link_libraries(texmap_autograder PUBLIC texmap_suites texmap_framework
   nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
 # The student export leaves the grader's tests out: they need solutions/.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+if(TEXMAP_HAVE_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "format.h"
+
 namespace texmap {
 
 namespace {
@@ -96,6 +98,12 @@ ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf&
     double rms = std::sqrt(sumSquares / double(c.pixels));
     c.psnr = rms > 0 ? 20 * std::log10(1.0 / rms) : 99;
     return c;
+}
+
+std::string percentAgainstLimit(double share, double limit) {
+    int digits = 2;
+    while (digits < 8 && share > limit && format("%.*f", digits, share) == format("%.*f", digits, limit)) digits++;
+    return format("%.*f%% (allowed: %.*f%%)", digits, share, digits, limit);
 }
 
 bool passes(const ImageComparison& c, double failPercent, double hardFail) {

@@ -9,6 +9,8 @@
 // Then, as idiff does: a pixel fails above `fail`; the image fails when more
 // than `failPercent` % of pixels fail or any pixel exceeds `hardFail`.
 #pragma once
+#include <string>
+
 #include "image.h"
 
 namespace texmap {
@@ -29,6 +31,9 @@ ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf&
 ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& low, const OIIO::ImageBuf& high,
                               double fail);
 bool passes(const ImageComparison& c, double failPercent, double hardFail);
+// "0.12% (allowed: 0.10%)", with enough digits that a failing share never
+// prints equal to its limit.
+std::string percentAgainstLimit(double share, double limit);
 
 // |yours - golden| * gain, clamped, RGB: the report's difference image.
 OIIO::ImageBuf differenceImage(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, float gain);

@@ -10,11 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include "compare.h"
 #include "error.h"
 #include "files.h"
 #include "formats.h"
+#include "functions.h"
 #include "goldens.h"
 #include "graded.h"
+#include "image.h"
 #include "lab.h"
 #include "plan.h"
 #include "program.h"
@@ -62,20 +65,85 @@ static std::string goldenOf(const fs::path& rel) {
     return name;
 }
 
+static ExportSummary exportInto(const fs::path& root, const fs::path& out);
+
 ExportSummary exportStudent(const std::string& outDir) {
     const fs::path root = fs::canonical(projectRoot());
-    fs::path out = fs::absolute(outDir);
-    if (fs::exists(out) && !fs::is_empty(out)) throw Error(where(outDir) + "exists and is not empty");
-    if (out.string().rfind(root.string() + "/", 0) == 0 && out.string().find("/build/") == std::string::npos)
+    fs::path target = fs::absolute(outDir).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();
+    if (fs::exists(target) && !fs::is_empty(target)) throw Error(where(outDir) + "exists and is not empty");
+    if (target.string().rfind(root.string() + "/", 0) == 0 && target.string().find("/build/") == std::string::npos)
         throw Error(where(outDir) + "must not be inside the repository");
+    // Written beside the target and renamed into place: a failed export
+    // leaves nothing half written.
+    fs::path partial = target.parent_path() / ("." + target.filename().string() + ".partial");
+    fs::remove_all(partial);
+    try {
+        ExportSummary summary = exportInto(root, partial);
+        if (fs::exists(target)) fs::remove(target);  // empty, checked above
+        fs::rename(partial, target);
+        return summary;
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(partial, ec);
+        throw;
+    }
+}
+
+// A figure with a hidden test's expected pixels would give that test away.
+static void refuseHiddenImage(const fs::path& png, const std::map<std::string, OIIO::ImageBuf>& hidden) {
+    if (hidden.empty()) return;
+    OIIO::ImageBuf image = loadImage(png.string());
+    for (const auto& [name, golden] : hidden) {
+        if (image.spec().width != golden.spec().width || image.spec().height != golden.spec().height) continue;
+        ImageComparison c = compareImages(image, golden, 0.5 / 255);
+        if (c.maxError <= 1.5 / 255)
+            throw Error(where(png.string()) + "shows the expected image of a hidden test (" + name +
+                        "): leave it out of the handout, or make that test visible");
+    }
+}
+
+// The student copy's README: docs/templates/student-readme.md with the labs listed.
+static std::string studentReadme(const fs::path& root) {
+    std::string text = readTextFile((root / "docs/templates/student-readme.md").string());
+    std::string labs = "Labs:";
+    for (const Lab& lab : allLabs())
+        labs += " `" + lab.id + "` (" + lab.title + ", handout `docs/labs/" + lab.id + ".md`);";
+    labs.back() = '.';
+    size_t at = text.find("@LABS@");
+    if (at != std::string::npos) text.replace(at, 6, labs);
+    return text;
+}
+
+static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
+    fs::create_directories(out);
     ExportSummary summary;
     std::set<std::string> hiddenGoldens;
     std::map<std::string, std::string> plans;
     for (const auto& e : fs::directory_iterator(root / "autograder/plans"))
         plans[e.path().filename().string()] = publicPlan(e.path().string(), summary.hiddenTests, hiddenGoldens);
-    // The grader's own tests need solutions/ and would only fail there.
-    const std::set<std::string> leaveOut = {
-        ".git", "build", "solutions", "autograder/mistakes", "autograder/variants", "autograder/tests", "out"};
+    // The grader's own tests need solutions/ and would only fail there; the
+    // references are the answers in C++: their visible cases go instead.
+    const std::set<std::string> leaveOut = {".git",
+                                            "build",
+                                            "solutions",
+                                            "autograder/mistakes",
+                                            "autograder/variants",
+                                            "autograder/tests",
+                                            "autograder/reference",
+                                            "autograder/cases",
+                                            "out"};
+    // Pages for instructors, and the scripts that render the figures from
+    // the solutions: they would only fail in a student copy.
+    std::map<std::string, OIIO::ImageBuf> hiddenImages;  // golden file -> image
+    for (const auto& e : fs::recursive_directory_iterator(root / "autograder/golden"))
+        if (e.is_regular_file() && e.path().string().find("/mistakes/") == std::string::npos &&
+            hiddenGoldens.count(goldenOf(fs::relative(e.path(), root))))
+            hiddenImages[fs::relative(e.path(), root).string()] = loadImage(e.path().string());
+    std::set<std::string> instructorOnly = {"docs/instructor-guide.md", "docs/adding-a-lab.md", "docs/benchmarks.md",
+                                            "docs/templates/student-readme.md"};
+    for (const auto& e : fs::recursive_directory_iterator(root / "docs/figures"))
+        if (e.path().filename() == "render.sh") instructorOnly.insert(fs::relative(e.path(), root).string());
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
         fs::path rel = fs::relative(it->path(), root);
         if (leaveOut.count(rel.string()) || it->is_symlink()) {
@@ -89,8 +157,16 @@ ExportSummary exportStudent(const std::string& outDir) {
         if (relative.rfind("autograder/golden/", 0) == 0 &&
             (relative.find("/mistakes/") != std::string::npos || rel.filename() == "mistakes.json"))
             continue;
+        if (rel.extension() == ".png" && relative.rfind("autograder/golden/", 0) != 0)
+            refuseHiddenImage(it->path(), hiddenImages);
         fs::path target = out / rel;
         fs::create_directories(target.parent_path());
+        if (instructorOnly.count(relative)) continue;
+        if (relative == "README.md") {
+            writeFileAtomic(target.string(), studentReadme(root));
+            summary.files++;
+            continue;
+        }
         if (relative.rfind("autograder/plans/", 0) == 0 && plans.count(rel.filename().string())) {
             writeFileAtomic(target.string(), plans[rel.filename().string()]);
         } else if (relative.rfind("autograder/golden/", 0) == 0 && rel.filename() == "manifest.json") {
@@ -103,6 +179,21 @@ ExportSummary exportStudent(const std::string& outDir) {
         }
         fs::permissions(target, fs::status(it->path()).permissions());
         summary.files++;
+    }
+    for (const auto& [file, text] : plans) {
+        TestPlan plan = loadPlan((root / "autograder/plans" / file).string());
+        nlohmann::json suites = nlohmann::json::object();
+        for (const TestSpec& t : plan.tests) {
+            if (t.kind != "function" || !t.isPublic()) continue;
+            const FunctionSuite* suite = findFunctionSuite(plan.lab, t.name);
+            if (!suite || !hasCaseGenerator(plan.lab, suite->task))
+                throw Error(where(plan.path, t.line) + "no reference generates the cases of " + t.name +
+                            ": export from the instructor's repository");
+            suites[suite->task] = recordVisibleCases(*suite, kVisibleCasesPerGroup);
+            summary.recordedCases += long(suites[suite->task]["cases"].size());
+        }
+        writeFileAtomic((out / "autograder/cases" / (plan.lab + ".json")).string(),
+                        nlohmann::json{{"lab", plan.lab}, {"suites", suites}}.dump() + "\n");
     }
     return summary;
 }

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <set>
 
 #include "error.h"
+#include "files.h"
+#include "lab.h"
 
 namespace texmap {
 
@@ -14,8 +17,122 @@ static std::vector<FunctionSuite>& suites() {
     return all;
 }
 
+static std::map<std::string, CaseGenerator>& generators() {
+    static std::map<std::string, CaseGenerator> all;
+    return all;
+}
+
+bool registerCaseGenerator(const std::string& lab, const std::string& task, CaseGenerator generate) {
+    generators()[lab + " " + task] = std::move(generate);
+    return true;
+}
+
+bool hasCaseGenerator(const std::string& lab, const std::string& task) {
+    return generators().count(lab + " " + task) > 0;
+}
+
+std::string recordedCasesPath(const std::string& lab) {
+    return projectRoot() + "/autograder/cases/" + lab + ".json";
+}
+
+// JSON has no NaN or infinity: those travel as strings.
+static nlohmann::json number(double x) {
+    if (std::isnan(x)) return "nan";
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    return x;
+}
+
+static double number(const nlohmann::json& j) {
+    if (j.is_number()) return j.get<double>();
+    std::string s = j.get<std::string>();
+    if (s == "nan") return NAN;
+    if (s == "inf" || s == "-inf") return s == "inf" ? INFINITY : -INFINITY;
+    throw Error("not a number: " + s);
+}
+
+static nlohmann::json values(const std::vector<Value>& vs) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Value& v : vs) {
+        nlohmann::json one = nlohmann::json::array();
+        for (double x : v.v) one.push_back(number(x));
+        out.push_back(one);
+    }
+    return out;
+}
+
+static std::vector<Value> values(const nlohmann::json& j) {
+    std::vector<Value> out;
+    for (const nlohmann::json& one : j) {
+        Value v;
+        for (const nlohmann::json& x : one) v.v.push_back(number(x));
+        out.push_back(v);
+    }
+    return out;
+}
+
+nlohmann::json recordVisibleCases(const FunctionSuite& suite, size_t perGroup) {
+    std::vector<FunctionCase> all = suite.cases();
+    std::map<std::string, std::vector<size_t>> byGroup;
+    for (size_t i = 0; i < all.size(); ++i) byGroup[all[i].group].push_back(i);
+    std::vector<size_t> keep;
+    for (auto& [group, index] : byGroup) {
+        size_t n = std::min(perGroup, index.size());
+        for (size_t k = 0; k < n; ++k) keep.push_back(index[n == 1 ? 0 : k * (index.size() - 1) / (n - 1)]);
+    }
+    std::sort(keep.begin(), keep.end());
+    nlohmann::json cases = nlohmann::json::array();
+    for (size_t i : keep) {
+        const FunctionCase& c = all[i];
+        cases.push_back({{"in", values(c.in)},
+                         {"expected", values(c.expected)},
+                         {"tolerance", c.tolerance},
+                         {"call", c.call},
+                         {"group", c.group}});
+    }
+    return {{"function", suite.name()}, {"all", all.size()}, {"cases", cases}};
+}
+
+// The recorded file, read once: {"lab", "suites": {task: recordVisibleCases}}.
+static const nlohmann::json& recorded(const std::string& lab) {
+    static std::map<std::string, nlohmann::json> read;
+    auto it = read.find(lab);
+    if (it != read.end()) return it->second;
+    std::string path = recordedCasesPath(lab);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(readTextFile(path, 64 << 20)).at("suites");
+    } catch (const std::exception& e) {
+        throw Error(where(path) + "cannot read the recorded cases (" + e.what() +
+                    "): this copy has neither them nor the references");
+    }
+    return read[lab] = j;
+}
+
+static std::vector<FunctionCase> casesOf(const std::string& lab, const std::string& task) {
+    auto g = generators().find(lab + " " + task);
+    if (g != generators().end()) return g->second();
+    const nlohmann::json& suites = recorded(lab);
+    if (!suites.contains(task)) throw Error(where(recordedCasesPath(lab)) + "no cases recorded for " + task);
+    std::vector<FunctionCase> out;
+    for (const nlohmann::json& j : suites[task].at("cases")) {
+        FunctionCase c;
+        c.in = values(j.at("in")), c.expected = values(j.at("expected"));
+        c.tolerance = j.at("tolerance").get<double>();
+        c.call = j.at("call").get<std::string>(), c.group = j.at("group").get<std::string>();
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+long casesNotHere(const FunctionSuite& suite) {
+    if (hasCaseGenerator(suite.lab, suite.task)) return 0;
+    const nlohmann::json& task = recorded(suite.lab).value(suite.task, nlohmann::json::object());
+    return task.value("all", 0L) - long(task.value("cases", nlohmann::json::array()).size());
+}
+
 bool registerFunctionSuite(FunctionSuite suite) {
     suite.parsed = parseSignature(suite.signature);
+    if (!suite.cases) suite.cases = [lab = suite.lab, task = suite.task] { return casesOf(lab, task); };
     bool samplerInput = false;
     for (const GlslParam& p : suite.parsed.params) samplerInput |= p.type == GlslType::Sampler2D;
     if (samplerInput && suite.samplers.empty())

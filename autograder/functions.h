@@ -59,8 +59,25 @@ struct FunctionSuite {
     Outputs flatten(const std::vector<Value>& values) const;  // expected values, as outputs
 };
 
-// Parses the signature; throws Error if it or a field is wrong.
+// Parses the signature; throws Error if it or a field is wrong. A suite
+// without `cases` gets them by its lab and task: from the generator the
+// references register, else from the recorded visible cases.
 bool registerFunctionSuite(FunctionSuite suite);
+
+// Where cases come from. In the instructor's repository the references in
+// autograder/reference/ register a generator per task, computing every case
+// and its expected outputs in double precision. A student copy has no
+// references: its cases are the visible share export-student recorded in
+// autograder/cases/<lab>.json, and the rest run only where the course grades.
+using CaseGenerator = std::function<std::vector<FunctionCase>()>;
+bool registerCaseGenerator(const std::string& lab, const std::string& task, CaseGenerator generate);
+bool hasCaseGenerator(const std::string& lab, const std::string& task);
+std::string recordedCasesPath(const std::string& lab);
+// Per group at most `perGroup` cases, evenly spread over the group (so its
+// extremes are in), as the recorded file holds them.
+nlohmann::json recordVisibleCases(const FunctionSuite& suite, size_t perGroup);
+// How many of the suite's cases this copy does not have (0 with the references).
+long casesNotHere(const FunctionSuite& suite);
 const FunctionSuite* findFunctionSuite(const std::string& lab, const std::string& name);
 std::vector<const FunctionSuite*> functionSuites(const std::string& lab);
 

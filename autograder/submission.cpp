@@ -35,6 +35,27 @@ static bool readStudentFile(const fs::path& root, const fs::path& path, std::str
     return true;
 }
 
+// A file of the lab itself (lab.frag, scenes/...), byte for byte as shipped:
+// grading one's own labs/ folder finds them, and they are not extras.
+static bool labOwnFile(const std::string& dir, const std::string& rel) {
+    fs::path p(rel);
+    auto first = p.begin();
+    if (first == p.end()) return false;
+    fs::path inLab = *first == "labs" ? p.lexically_relative("labs") : p;
+    fs::path shipped = fs::path(projectRoot()) / "labs" / inLab;
+    fs::path theirs = fs::path(dir) / rel;
+    std::error_code ec;
+    if (fs::is_symlink(theirs, ec) || !fs::is_regular_file(shipped, ec) || !fs::is_regular_file(theirs, ec))
+        return false;
+    auto size = fs::file_size(shipped, ec);
+    if (ec || size > (16u << 20) || fs::file_size(theirs, ec) != size) return false;
+    auto bytes = [](const fs::path& f) {
+        std::ifstream in(f, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    return bytes(shipped) == bytes(theirs);
+}
+
 Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
                              const std::string& stagingRoot) {
     Submission sub;
@@ -82,7 +103,8 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
         if (ec) break;
         std::string rel = fs::relative(it->path(), dir, ec).string();
         if (it->is_directory() && !it->is_symlink()) continue;
-        if (!used.count(rel) && sub.ignored.size() < 1000) sub.ignored.push_back(rel);
+        if (used.count(rel) || labOwnFile(dir, rel)) continue;
+        if (sub.ignored.size() < 1000) sub.ignored.push_back(rel);
     }
     std::sort(sub.ignored.begin(), sub.ignored.end());
     return sub;

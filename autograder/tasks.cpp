@@ -69,7 +69,8 @@ std::vector<std::string> contractProblems(const Task& task, const std::vector<Te
     for (const TestSpec& s : tests) {
         if (s.task != task.id) continue;
         for (const CaseGroup& g : s.groups)
-            for (const std::string& p : g.contract) quotes.push_back({collapse(p), s.id() + " group \"" + g.name + "\""});
+            for (const std::string& p : g.contract)
+                quotes.push_back({collapse(p), s.id() + " group \"" + g.name + "\""});
         for (const std::string& p : s.contract) quotes.push_back({collapse(p), s.id()});
         for (const std::string& p : s.advice) quotes.push_back({collapse(p), s.id() + " advice"});
     }
@@ -84,8 +85,8 @@ std::vector<std::string> contractProblems(const Task& task, const std::vector<Te
     }
     for (const Quote& q : quotes)
         if (!q.found)
-            problems.push_back(task.id + ": " + q.where + " quotes \"" + q.phrase + "\", which is not in the contract in " +
-                               task.file);
+            problems.push_back(task.id + ": " + q.where + " quotes \"" + q.phrase +
+                               "\", which is not in the contract in " + task.file);
     return problems;
 }
 
@@ -184,7 +185,8 @@ std::vector<std::string> taskIndexProblems(const Lab& lab) {
             for (const FunctionCase& c : suite->cases()) count[c.group]++;
             for (const CaseGroup& g : s.groups)
                 if (!count[g.name])
-                    problems.push_back(lab.id + " " + s.id() + " group \"" + g.name + "\": the suite has no case in it");
+                    problems.push_back(lab.id + " " + s.id() + " group \"" + g.name +
+                                       "\": the suite has no case in it");
         }
     }
     if (fs::exists(planPath(projectRoot(), lab.id)))

@@ -32,14 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// "0.104% (allowed: 0.1%)": as many digits as it takes for a share over
-// its limit never to print as equal to it.
-std::string percentAgainstLimit(double share, double limit) {
-    int digits = 2;
-    while (digits < 8 && share > limit && format("%.*f", digits, share) == format("%.*f", digits, limit)) digits++;
-    return format("%.*f%% (allowed: %.*f%%)", digits, share, digits, limit);
-}
-
 void send(int fd, const nlohmann::json& j) {
     std::string line = j.dump() + "\n";
     for (size_t done = 0; done < line.size();) {
@@ -222,6 +214,11 @@ class Worker {
                      {"max_error", std::isfinite(check.maxError) ? check.maxError : -1.0}};
         r.output = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
                    " cases right" + (check.wrong ? format(", %.2f of %g points", r.score, s.points) : "");
+        if (long more = casesNotHere(*suite); more > 0) {
+            r.output +=
+                format(" (the visible cases: the course's grader also runs %ld more, from the same groups)", more);
+            r.metrics["cases_not_here"] = more;
+        }
         if (!check.wrong) return r;
         // The most specific first: every known mistake whose recorded outputs
         // these are (two mistakes can move every point alike, a transposed

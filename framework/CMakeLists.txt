@@ -9,4 +9,6 @@ target_compile_definitions(texmap_framework PUBLIC
 target_link_libraries(texmap_framework PUBLIC glad glm::glm PkgConfig::OIIO
   PRIVATE glfw PkgConfig::TOMLPP PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
-add_subdirectory(tests)
+if(TEXMAP_HAVE_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -31,9 +31,23 @@ void saveImage(const OIIO::ImageBuf& image, const std::string& path) {
     // the format from the name.
     fs::path temp = target.parent_path() /
                     ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) + target.extension().string());
+    // OIIO picks the writer from the extension; say plainly when it has
+    // none, or when the format cannot hold this image's channels.
+    auto writer = OIIO::ImageOutput::create(target.string());
+    if (!writer) {
+        OIIO::geterror();  // clear it
+        throw Error(where(path) + "cannot write image: OpenImageIO has no writer for '" + target.extension().string() +
+                    "' files (use .png, .exr, .tif or .jpg)");
+    }
+    if (!writer->supports("alpha") && image.nchannels() == 4 && target.extension() == ".pfm")
+        throw Error(where(path) + "cannot write image: PFM holds 1 or 3 channels, not RGBA (use .exr for float RGBA)");
     if (!image.write(temp.string())) {
         fs::remove(temp, ec);
-        throw Error(where(path) + "cannot write image: " + image.geterror());
+        std::string why = image.geterror();
+        throw Error(where(path) + "cannot write image: " +
+                    (why.empty() ? "the " + target.extension().string() + " writer refused this " +
+                                       std::to_string(image.nchannels()) + "-channel image"
+                                 : why));
     }
     fs::rename(temp, target, ec);
     if (ec) {

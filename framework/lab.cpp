@@ -87,7 +87,12 @@ std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders)
         fs::path nested = fs::path(shaders) / lab.id;
         return fs::is_directory(nested) ? nested.string() : shaders;
     }
-    return projectRoot() + (solution ? "/solutions/" : "/labs/") + lab.id;
+    std::string dir = projectRoot() + (solution ? "/solutions/" : "/labs/") + lab.id;
+    if (solution && !fs::is_directory(dir))
+        throw Error(where(dir) +
+                    "no such folder: this copy has no solutions (a student copy has none); "
+                    "use your own files in labs/, or --shaders DIR");
+    return dir;
 }
 
 void checkStudentFiles(const Lab& lab, const std::string& dir) {

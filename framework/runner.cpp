@@ -82,7 +82,7 @@ struct Runner {
         std::string dir = shaderDir(lab, o.solution, o.shaders);
         checkStudentFiles(lab, dir);
         program = std::make_unique<ReloadingProgram>(lab.programFiles(dir));
-        std::string solutions = shaderDir(lab, true, "");
+        std::string solutions = projectRoot() + "/solutions/" + lab.id;  // absent from a student copy
         if (!o.solution && fs::is_directory(solutions))
             reference = std::make_unique<ReloadingProgram>(lab.programFiles(solutions));
         present = compileProgram({{"present.vert", kPresentVertex}}, {{"present.frag", kPresentFragment}});

@@ -5,4 +5,6 @@ file(GLOB lab_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]-*
 add_library(texmap_labs OBJECT ${lab_sources})
 target_compile_options(texmap_labs PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(texmap_labs PUBLIC texmap_framework)
-add_subdirectory(tests)
+if(TEXMAP_HAVE_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,11 +1,16 @@
-# Labels as in framework/tests/CMakeLists.txt.
+# Labels as in framework/tests/CMakeLists.txt; an optional third argument
+# is the timeout in seconds (default 300).
 function(grader_test name labels)
+  set(timeout 300)
+  if(ARGC GREATER 2)
+    set(timeout ${ARGV2})
+  endif()
   add_executable(${name} ${name}.cpp grader_test_util.cpp)
   target_compile_options(${name} PRIVATE ${TEXMAP_WARNINGS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests)
   target_link_libraries(${name} PRIVATE texmap_autograder texmap_suites texmap_labs GTest::gtest GTest::gtest_main)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests/test_util.cpp)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
 endfunction()
 
 grader_test(plan_test "quick")
@@ -18,3 +23,5 @@ grader_test(grade_test "slow;gl")
 grader_test(robustness_test "slow;gl")
 grader_test(batch_test "slow;gl")
 grader_test(delivery_test "slow;gl")  # export, Gradescope, HTML report, goldens, mutants
+# Builds the student copy from scratch: minutes on two cores.
+grader_test(student_copy_test "slow;gl" 1500)

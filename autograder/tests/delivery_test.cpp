@@ -60,9 +60,6 @@ TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {
     ASSERT_GT(secret.size(), 10u);
     for (const auto& e : fs::recursive_directory_iterator(out)) {
         if (!e.is_regular_file() || e.path().extension() == ".png") continue;
-        // The function tests' references are GL's published sampling rules in
-        // C++; the export needs them to grade, so they are shipped knowingly.
-        if (e.path().string().find("/autograder/suites/") != std::string::npos) continue;
         std::string text = test::readFile(e.path().string());
         for (const auto& line : secret) EXPECT_EQ(text.find(line), std::string::npos) << e.path() << " holds: " << line;
     }

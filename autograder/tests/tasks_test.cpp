@@ -77,7 +77,8 @@ TEST(Tasks, AContractSplitsIntoSentencesAndFormulas) {
 TEST(Tasks, AClauseNoGroupQuotesAndAQuoteOfNoClauseAreReported) {
     Task t;
     t.id = "L1.1", t.file = "labs/01-filters/filters.glsl";
-    t.contract = contractSentences({"Must be right for negative i and for i >= size. For CLAMP_TO_BORDER return -1."}, 18);
+    t.contract =
+        contractSentences({"Must be right for negative i and for i >= size. For CLAMP_TO_BORDER return -1."}, 18);
     TestSpec s;
     s.kind = "function", s.name = "wrapIndex", s.task = "L1.1";
     s.groups = {CaseGroup{"negative i", 1, true, "", {"Must be right for negative i", "i < -size"}, 0}};

@@ -24,7 +24,6 @@ $TEXMAP render 02-faces seam --solution --step 4 -o docs/figures/02-faces/seam-s
 $TEXMAP render 02-faces seam-fixed --solution --step 5 -o docs/figures/02-faces/seam-fixed-step5.png
 $TEXMAP render 02-faces seam-diff --solution --step 6 -o docs/figures/02-faces/seam-diff-step6.png
 $TEXMAP render 02-faces seam-closeup --solution --step 4 -o docs/figures/02-faces/seam-closeup-step4.png
-$TEXMAP render 02-faces seam-closeup --solution --step 5 -o docs/figures/02-faces/seam-closeup-step5.png
 $TEXMAP render 02-faces seam-closeup --solution --step 1 -o docs/figures/02-faces/seam-closeup-step1.png
 $TEXMAP render 02-faces pole --solution --step 4 -o docs/figures/02-faces/pole-step4.png
 $TEXMAP render 02-faces pole --solution --step 5 -o docs/figures/02-faces/pole-step5.png

@@ -12,30 +12,22 @@ long floorMod(long i, long n) {
 
 long wrapIndex(long i, long size, int mode) {
     switch (mode) {
-        case kRepeat:
+        case codes::kRepeat:
             return floorMod(i, size);
-        case kMirroredRepeat: {
+        case codes::kMirroredRepeat: {
             long m = floorMod(i, 2 * size) - size;
             return (size - 1) - (m >= 0 ? m : -(1 + m));
         }
-        case kClampToBorder:
+        case codes::kClampToBorder:
             return i < 0 || i >= size ? -1 : i;
         default:
             return std::clamp(i, 0L, size - 1);
     }
 }
 
-int levelWidth(int size0, int level) {
-    return std::max(1, size0 >> level);
-}
-
 glm::dvec4 texelCode(long i, long j, int level, int w, int h) {
     int wl = levelWidth(w, level), hl = levelWidth(h, level);
     return {(double(i) + 0.5) / wl, (double(j) + 0.5) / hl, level / 16.0, 1.0};
-}
-
-int CodeTexture::lastLevel() const {
-    return int(std::floor(std::log2(double(std::max(width, height)))));
 }
 
 static glm::dvec4 fetch(const CodeTexture& t, long i, long j, int level, glm::ivec2 wrap) {

@@ -1,0 +1,67 @@
+#include "code_textures.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "procedural.h"
+#include "texture.h"
+
+namespace texmap::codes {
+
+const char* wrapName(int mode) {
+    switch (mode) {
+        case kRepeat:
+            return "REPEAT";
+        case kMirroredRepeat:
+            return "MIRRORED_REPEAT";
+        case kClampToEdge:
+            return "CLAMP_TO_EDGE";
+        default:
+            return "CLAMP_TO_BORDER";
+    }
+}
+
+int levelWidth(int size0, int level) {
+    return std::max(1, size0 >> level);
+}
+
+int CodeTexture::lastLevel() const {
+    return int(std::floor(std::log2(double(std::max(width, height)))));
+}
+
+std::shared_ptr<void> bindCodeTextures(Program& probe) {
+    struct Keep {
+        Texture t[3];
+    };
+    auto keep = std::make_shared<Keep>();
+    Sampler s;
+    s.minFilter = GL_NEAREST_MIPMAP_NEAREST;  // complete with the explicit chain; texelFetch ignores it
+    s.magFilter = GL_NEAREST;
+    for (int k = 0; k < 3; ++k) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + k));
+        keep->t[k] =
+            createTexture(makeTexelCodeLevels(kTextures[k].width, kTextures[k].height), ImageRows::AsStored, s);
+        probe.setIfActive(kSamplers[size_t(k)].c_str(), k);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    return keep;
+}
+
+std::shared_ptr<void> bindLookupTexture(Program& probe) {
+    Sampler s;
+    s.minFilter = s.magFilter = GL_NEAREST;
+    auto t = std::make_shared<Texture>(createTexture(makeTexelCodeLevels(8, 8)[0], ImageRows::AsStored, s));
+    probe.setIfActive("code8x8", 0);
+    return t;
+}
+
+std::string describeTexel(const Outputs& out) {
+    glm::dvec4 v(out[0], out[1], out[2], out[3]);
+    if (v == kBorder) return "the border colour";
+    int level = int(std::lround(v.z * 16));
+    if (v.w != 1.0 || level < 0 || level > 3) return showValue(GlslType::Vec4, out.data());
+    // The code's own size at that level is unknown here; show the raw code too.
+    return format("texel code (%.4g, %.4g) at level %d", v.x, v.y, level);
+}
+
+}  // namespace texmap::codes
