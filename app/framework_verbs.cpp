@@ -136,7 +136,8 @@ static void addRunVerbs(CLI::App& app, Verbs& verbs) {
     run->add_flag("--solution", o->solution, "Run the solution instead of your files");
     run->add_option("--shaders", o->shaders, "Run the student files in this folder (a submission)");
     run->add_option("--step", o->step, "Lecture step to start at");
-    run->add_option("--screenshot-dir", o->screenshotDir, "Where the S key saves PNGs (default: here)");
+    run->add_option("--screenshot-dir", o->screenshotDir,
+                    "Where the S key saves PNGs (default: screenshots/, git-ignored)");
     run->get_option("--solution")->excludes("--shaders");
     verbs.add(run, [o] { return runLab(withGoldens(*o)); });
 
@@ -146,7 +147,8 @@ static void addRunVerbs(CLI::App& app, Verbs& verbs) {
     demo->add_option("lab", d->lab, "Lab, e.g. 01-filters")->required();
     demo->add_option("--step", d->step, "Step to show first (Left/Right move on)");
     demo->add_option("--scene", d->scene, "Scene to open first");
-    demo->add_option("--screenshot-dir", d->screenshotDir, "Where the S key saves PNGs");
+    demo->add_option("--screenshot-dir", d->screenshotDir,
+                     "Where the S key saves PNGs (default: screenshots/, git-ignored)");
     verbs.add(demo, [d] {
         // A student copy has no solutions/: the walk-through then runs on the student's own files.
         d->solution = std::filesystem::is_directory(projectRoot() + "/solutions/" + d->lab);

@@ -6,6 +6,8 @@
 #include "verbs.h"
 
 int main(int argc, char** argv) {
+    // Line by line also into a pipe or a log: "compiled" shows when it happens.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     CLI::App app{"Texmap Labs: texture-mapping labs, their runner and their grader"};
     app.require_subcommand(1);
     texmap::Verbs verbs;

@@ -39,6 +39,7 @@ struct DrawState {
 struct Lab {
     std::string id;                         // folder name, "01-filters"
     std::string title;                      // "Filters and wrapping"
+    std::string firstScene;                 // what `texmap run` opens: the lecture's opening picture
     std::vector<std::string> libraryFiles;  // the lab's own helpers, before the student files
     std::vector<std::string> studentFiles;  // fragment-stage files, in order
     std::vector<LabStep> steps;             // step N is steps[N-1]

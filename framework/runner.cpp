@@ -63,7 +63,13 @@ struct Runner {
     std::unique_ptr<Mesh> square;
     std::unique_ptr<OrbitControl> orbit;
     bool orbiting = false, moved = false, showReference = false, showDifference = false, panel = true;
-    bool screenshotPending = false;
+    // Frames until the S key's screenshot: two, so that a panel ImGui is
+    // still measuring (it hides an auto-sized window for a frame) is in it.
+    int screenshotIn = 0;
+    // Frames still to draw: input, a reload or a resize asks for a few (ImGui
+    // settles over two or three); with none left the loop only sleeps.
+    int framesToDraw = 3;
+    int lastWidth = 0, lastHeight = 0;
     double lastX = 0, lastY = 0, frameMs = 0;
     int step = 1;
     float gain = 8;
@@ -73,10 +79,11 @@ struct Runner {
         : options(o), lab(l), window(WindowOptions{1280, 720, "Texmap Labs: " + l.id, true}) {
         scenes = sceneFiles(lab);
         if (scenes.empty()) throw Error(lab.folder() + "/scenes: the lab has no scenes");
-        if (!o.scene.empty()) {
+        const std::string first = o.scene.empty() ? lab.firstScene : o.scene;
+        if (!first.empty()) {
             auto it = std::find_if(scenes.begin(), scenes.end(),
-                                   [&](const std::string& s) { return s == o.scene || fs::path(s).stem() == o.scene; });
-            if (it == scenes.end()) throw Error(where(o.scene) + "no such scene in " + lab.folder() + "/scenes");
+                                   [&](const std::string& s) { return s == first || fs::path(s).stem() == first; });
+            if (it == scenes.end()) throw Error(where(first) + "no such scene in " + lab.folder() + "/scenes");
             sceneIndex = size_t(it - scenes.begin());
         }
         std::string dir = shaderDir(lab, o.solution, o.shaders);
@@ -121,26 +128,30 @@ struct Runner {
 
     void installInput() {
         window.onKey = [this](int key, int action, int) {
+            framesToDraw = 3;
             if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
             if (key == GLFW_KEY_RIGHT) setStep(step + 1);
             if (key == GLFW_KEY_LEFT) setStep(step - 1);
             if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) setStep(key - GLFW_KEY_0);
             if (key == GLFW_KEY_C) showReference = !showReference;
             if (key == GLFW_KEY_D) showDifference = !showDifference;
-            if (key == GLFW_KEY_S) screenshotPending = true;  // saved once this frame is drawn
+            if (key == GLFW_KEY_S) screenshotIn = 2;
             if (key == GLFW_KEY_R) orbit = std::make_unique<OrbitControl>(scene->camera), moved = false;
             if (key == GLFW_KEY_H) panel = !panel;
             if (key == GLFW_KEY_ESCAPE) window.close();
         };
         window.onMouseButton = [this](int button, int action, double x, double y) {
+            framesToDraw = 3;
             orbiting = button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
             lastX = x, lastY = y;
         };
         window.onCursor = [this](double x, double y) {
+            framesToDraw = 3;
             if (orbiting && scene->hasCamera) orbit->drag(float(x - lastX), float(y - lastY)), moved = true;
             lastX = x, lastY = y;
         };
         window.onScroll = [this](double dy) {
+            framesToDraw = 3;
             if (!ImGui::GetIO().WantCaptureMouse && scene->hasCamera) orbit->scroll(float(dy)), moved = true;
         };
     }
@@ -149,12 +160,21 @@ struct Runner {
 
     std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
-    void screenshot() {
-        std::string path =
-            options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" + std::to_string(step) + ".png";
-        saveImage(image->read(), path);
-        std::printf("screenshot: %s\n", path.c_str());
-        std::fflush(stdout);
+    // The scene image at its own size, and the whole window as it is on
+    // screen (panel and any error banner included).
+    void screenshot(int width, int height) {
+        std::string base = options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" + std::to_string(step);
+        saveImage(image->read(), base + ".png");
+        OIIO::ImageBuf shot(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
+        std::vector<unsigned char> rows(size_t(width) * size_t(height) * 4);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+        for (int y = 0; y < height; ++y)  // GL's rows run bottom up
+            shot.set_pixels(OIIO::ROI(0, width, y, y + 1, 0, 1, 0, 4), OIIO::TypeDesc::UINT8,
+                            &rows[size_t(height - 1 - y) * size_t(width) * 4]);
+        saveImage(shot, base + "-window.png");
+        std::printf("screenshot: %s.png (and -window.png)\n", base.c_str());
     }
 
     void renderScene(ReloadingProgram& p, Framebuffer& target) {
@@ -163,13 +183,43 @@ struct Runner {
         renderer->draw(p.program(), step, camera, scene->width, scene->height);
     }
 
-    void drawPanel() {
-        ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
-        ImGui::SetNextWindowSize(ImVec2(options.lecture ? 420.0f : 340.0f, 0), ImGuiCond_Once);
-        ImGui::Begin(lab.id.c_str());
+    // A compile error comes first: over the dimmed last good image, a banner
+    // with file:line: message, across the top of the window.
+    void drawErrorBanner(int width, int height) {
+        if (program->error().empty()) return;
+        ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), ImVec2(float(width), float(height)),
+                                                      IM_COL32(0, 0, 0, 150));
+        ImGui::SetNextWindowPos(ImVec2(float(width) * 0.5f, 8), ImGuiCond_Always, ImVec2(0.5f, 0));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(float(width) * 0.5f, 0), ImVec2(float(width) - 16, float(height)));
+        ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.08f, 0.08f, 0.95f));
+        ImGui::Begin("compile error", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs);
         if (options.lecture) ImGui::SetWindowFontScale(1.6f);
+        ImGui::PushTextWrapPos(float(width) - 40);
+        ImGui::TextUnformatted("Not compiled: the image is the last one that did.");
+        ImGui::TextUnformatted(program->error().c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::End();
+        ImGui::PopStyleColor();
+    }
+
+    void drawPanel(int height) {
+        const float width = options.lecture ? 560.0f : 360.0f;
+        ImGui::SetNextWindowPos(ImVec2(8, program->error().empty() ? 8.0f : float(height) * 0.35f), ImGuiCond_Always);
+        ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, float(height) - 16));
+        ImGui::Begin(lab.id.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+        if (options.lecture) ImGui::SetWindowFontScale(1.6f);
+        if (!program->error().empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
+            ImGui::TextWrapped("%s", program->error().c_str());
+            ImGui::PopStyleColor();
+            ImGui::Separator();
+        }
+        ImGui::Text("%.2f ms/frame, %dx%d", frameMs, scene->width, scene->height);
         ImGui::TextWrapped("Step %d/%d: %s", step, lab.lastStep(), lab.steps[size_t(step - 1)].title.c_str());
-        ImGui::TextDisabled("%s", lab.steps[size_t(step - 1)].note.c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", lab.steps[size_t(step - 1)].note.c_str());
+        ImGui::PopStyleColor();
         ImGui::SliderInt("step", &step, 1, lab.lastStep());
         if (ImGui::BeginCombo("scene", stem().c_str())) {
             for (size_t i = 0; i < scenes.size(); ++i)
@@ -185,14 +235,10 @@ struct Runner {
         ImGui::Separator();
         const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
         ImGui::Text("C: show %s   D: difference", against);
-        ImGui::Text("showing: %s%s", showReference ? against : "yours", showDifference ? " (difference)" : "");
+        const char* mine = options.solution ? "the solution" : "yours";
+        ImGui::Text("showing: %s%s", showReference && (reference || golden) ? against : mine,
+                    showDifference ? " (difference)" : "");
         if (showDifference) ImGui::SliderFloat("gain", &gain, 1, 64);
-        ImGui::Text("%.2f ms/frame, %dx%d", frameMs, scene->width, scene->height);
-        if (!program->error().empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
-            ImGui::TextWrapped("%s", program->error().c_str());
-            ImGui::PopStyleColor();
-        }
         ImGui::End();
     }
 
@@ -248,27 +294,34 @@ struct Runner {
 
     int loop() {
         while (!window.shouldClose()) {
+            // Wakes for input at once, and four times a second to look for saved files.
+            window.waitEvents(framesToDraw > 0 ? 0.0 : 0.25);
             auto start = std::chrono::steady_clock::now();
-            window.pollEvents();
-            if (program->poll()) std::printf("%s: compiled\n", lab.id.c_str());
+            if (program->poll()) std::printf("%s: compiled\n", lab.id.c_str()), framesToDraw = 3;
             if (program->error() != lastError) {
                 lastError = program->error();
                 if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
+                framesToDraw = 3;
             }
-            if (reference) reference->poll();
+            if (reference && reference->poll()) framesToDraw = 3;
+            int width, height;
+            window.framebufferSize(width, height);
+            if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, framesToDraw = 3;
+            if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
+            framesToDraw--;
             updateGolden();
             if (program->program()) renderScene(*program, *image);
             if (reference && reference->program()) renderScene(*reference, *referenceImage);
-            if (screenshotPending) screenshot(), screenshotPending = false;
-            int width, height;
-            window.framebufferSize(width, height);
             presentImage(width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
-            if (panel) drawPanel();
+            drawErrorBanner(width, height);
+            if (panel) drawPanel(height);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            // After the panel is drawn and before the swap: the window shot shows what is on screen.
+            if (screenshotIn > 0 && --screenshotIn == 0) screenshot(width, height);
             window.swapBuffers();
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             frameMs = frameMs * 0.9 + ms * 0.1;
@@ -282,6 +335,7 @@ struct Runner {
 int runLab(const RunOptions& options) {
     const Lab& lab = findLab(options.lab);
     RunOptions o = options;
+    if (o.screenshotDir.empty()) o.screenshotDir = projectRoot() + "/screenshots";  // git-ignored
     fs::create_directories(o.screenshotDir);
     // The window is made before ImGui, and ImGui is shut down before it goes.
     Runner runner(o, lab);

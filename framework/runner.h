@@ -20,9 +20,9 @@ struct RunOptions {
     std::string scene;  // name in the lab's scenes/, or a path; empty: the first one
     bool solution = false;
     std::string shaders;
-    int step = 0;  // 0: the scene's step, else the lab's last
-    std::string screenshotDir = ".";
-    bool lecture = false;  // `texmap demo`: large step titles, solution by default
+    int step = 0;               // 0: the scene's step, else the lab's last
+    std::string screenshotDir;  // empty: <root>/screenshots, which git ignores
+    bool lecture = false;       // `texmap demo`: large step titles, solution by default
     // The golden image for a scene (by name) at a step, "" if none: the
     // application asks the grader, which owns them.
     std::function<std::string(const std::string& scene, int step)> goldenFor;

@@ -70,6 +70,9 @@ void Window::swapBuffers() {
 void Window::pollEvents() {
     glfwPollEvents();
 }
+void Window::waitEvents(double seconds) {
+    glfwWaitEventsTimeout(seconds);
+}
 void Window::framebufferSize(int& w, int& h) const {
     glfwGetFramebufferSize(window_, &w, &h);
 }

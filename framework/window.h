@@ -27,6 +27,8 @@ class Window {
     void close();
     void swapBuffers();
     void pollEvents();
+    // Sleeps until an event arrives or `seconds` pass: an idle window costs nothing.
+    void waitEvents(double seconds);
     void framebufferSize(int& width, int& height) const;
     GLFWwindow* handle() const { return window_; }
     std::string version() const;   // GL_VERSION

@@ -15,7 +15,7 @@ FunctionSuite suite(const char* task, const std::string& signature) {
 }
 
 FunctionSuite samplerSuite(FunctionSuite s) {
-    s.samplers = codes::kSamplers, s.bind = codes::bindCodeTextures;
+    s.samplers = {std::begin(codes::kSamplers), std::end(codes::kSamplers)}, s.bind = codes::bindCodeTextures;
     return s;
 }
 

@@ -41,7 +41,7 @@ std::shared_ptr<void> bindCodeTextures(Program& probe) {
         glActiveTexture(GLenum(GL_TEXTURE0 + k));
         keep->t[k] =
             createTexture(makeTexelCodeLevels(kTextures[k].width, kTextures[k].height), ImageRows::AsStored, s);
-        probe.setIfActive(kSamplers[size_t(k)].c_str(), k);
+        probe.setIfActive(kSamplers[k], k);
     }
     glActiveTexture(GL_TEXTURE0);
     return keep;

@@ -27,7 +27,9 @@ struct CodeTexture {
 
 inline const glm::dvec4 kBorder(0.25, 0.5, 0.75, 0.5);  // no texel-code texel has alpha 0.5
 inline const CodeTexture kTextures[3] = {{8, 8, kBorder}, {7, 5, kBorder}, {1, 1, kBorder}};
-inline const std::vector<std::string> kSamplers = {"code8x8", "code7x5", "code1x1"};
+// Plain names, not a std::vector: suites read them during static
+// initialization, when another file's vector may not be constructed yet.
+inline constexpr const char* kSamplers[3] = {"code8x8", "code7x5", "code1x1"};
 
 // The three chains on units 0..2, as the sampler probes' `t` chooses them.
 std::shared_ptr<void> bindCodeTextures(Program& probe);

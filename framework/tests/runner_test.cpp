@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "lab.h"
@@ -77,6 +78,66 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
         ADD_FAILURE() << "the runner did not quit on Escape";
     }
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+// Starts `texmap run` with these arguments; the window is focused when it returns.
+pid_t startRunner(std::vector<std::string> args) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<const char*> argv = {TEXMAP_BINARY};
+        for (const std::string& a : args) argv.push_back(a.c_str());
+        argv.push_back(nullptr);
+        execv(TEXMAP_BINARY, const_cast<char* const*>(argv.data()));
+        _exit(127);
+    }
+    return pid;
+}
+
+void stopRunner(pid_t pid) {
+    sh("xdotool key Escape");
+    int status = 0;
+    for (int i = 0; i < 100 && waitpid(pid, &status, WNOHANG) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (waitpid(pid, &status, WNOHANG) == 0) kill(pid, SIGKILL), waitpid(pid, &status, 0);
+}
+
+// Share of the pixels in the top tenth of the window that are the banner's red.
+double bannerShare(const OIIO::ImageBuf& shot) {
+    int w = shot.spec().width, h = shot.spec().height / 10, red = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float p[4];
+            shot.getpixel(x, y, p);
+            red += p[0] > 0.35f && p[0] < 0.75f && p[1] < 0.2f && p[2] < 0.2f;
+        }
+    return double(red) / double(w * h);
+}
+
+TEST(Runner, ASavedCompileErrorShowsAsABannerOverTheLastGoodImage) {
+    ASSERT_TRUE(test::ensureDisplay());
+    test::TempDir dir;
+    const Lab& lab = findLab("02-faces");
+    const std::string mine = dir.path + "/mine", shots = dir.path + "/shots";
+    fs::create_directories(mine);
+    for (const std::string& f : lab.studentFiles) fs::copy_file(lab.folder() + "/" + f, mine + "/" + f);
+    pid_t pid = startRunner({"run", "02-faces", "--shaders", mine, "--screenshot-dir", shots});
+    ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: 02-faces' "
+                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"),
+              0);
+    const std::string shot = shots + "/texmap-02-faces-square-step1-window.png";
+    ASSERT_EQ(sh("xdotool key s"), 0);
+    ASSERT_TRUE(waitForFile(shot, 10)) << "the first scene is the lab's named one, square";
+    EXPECT_LT(bannerShare(loadImage(shot)), 0.05) << "no error yet, no banner";
+    fs::remove(shot);
+    {
+        std::ofstream broken(mine + "/faces.glsl", std::ios::app);
+        broken << "\nvec4 broken( {\n";  // a syntax error on the file's last line
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the runner looks four times a second
+    ASSERT_EQ(sh("xdotool key s"), 0);
+    ASSERT_TRUE(waitForFile(shot, 10));
+    EXPECT_GT(bannerShare(loadImage(shot)), 0.2) << "the banner is across the top";
+    stopRunner(pid);
 }
 
 }  // namespace

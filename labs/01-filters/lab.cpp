@@ -10,6 +10,7 @@ Lab makeLab() {
     Lab lab;
     lab.id = "01-filters";
     lab.title = "Filters and wrapping";
+    lab.firstScene = "plane";  // the lecture's receding floor, not the timing scene
     lab.libraryFiles = {"common.glsl"};
     lab.studentFiles = {"filters.glsl"};
     lab.steps = {

@@ -11,6 +11,7 @@ Lab makeLab() {
     Lab lab;
     lab.id = "02-faces";
     lab.title = "Pasted faces";
+    lab.firstScene = "square";  // the lecture's table on the square
     lab.libraryFiles = {"common.glsl"};
     lab.studentFiles = {"faces.glsl"};
     lab.steps = {

@@ -33,6 +33,14 @@ std::string read(const std::string& path) {
     return s.str();
 }
 
+TEST(Labs, EachLabOpensOnItsNamedFirstSceneNeverATimingScene) {
+    for (const Lab& lab : allLabs()) {
+        ASSERT_FALSE(lab.firstScene.empty()) << lab.id << " names no first scene";
+        EXPECT_TRUE(fs::is_regular_file(lab.scenePath(lab.firstScene))) << lab.id << ": " << lab.firstScene;
+        EXPECT_EQ(lab.firstScene.find("bench"), std::string::npos) << lab.id;
+    }
+}
+
 TEST(Labs, StubsCompileRunAndShowThePlaceholder) {
     auto context = createHeadless();
     Program::setWarnings(false);
