@@ -70,6 +70,11 @@ struct Runner {
     // settles over two or three); with none left the loop only sleeps.
     int framesToDraw = 3;
     int lastWidth = 0, lastHeight = 0;
+    // By default the scene is drawn at the size it has on screen, sharp in a
+    // lecture hall; P shows it at its own size, pixel for pixel, as graded
+    // (a golden image, which has that size, is always compared that way).
+    bool pixelExact = false;
+    std::unique_ptr<Framebuffer> large, largeReference;
     double lastX = 0, lastY = 0, frameMs = 0;
     int step = 1;
     float gain = 8;
@@ -109,6 +114,7 @@ struct Runner {
         moved = false;
         step = lab.stepFor(*scene, std::clamp(wantedStep, 0, lab.lastStep()));
         goldenShown.clear();
+        large.reset(), largeReference.reset();  // another scene: its own size, format and depth
     }
 
     // The golden image of this scene at this step, where there is one and no
@@ -138,6 +144,7 @@ struct Runner {
             if (key == GLFW_KEY_S) screenshotIn = 2;
             if (key == GLFW_KEY_R) orbit = std::make_unique<OrbitControl>(scene->camera), moved = false;
             if (key == GLFW_KEY_H) panel = !panel;
+            if (key == GLFW_KEY_P) pixelExact = !pixelExact;
             if (key == GLFW_KEY_ESCAPE) window.close();
         };
         window.onMouseButton = [this](int button, int action, double x, double y) {
@@ -180,7 +187,27 @@ struct Runner {
     void renderScene(ReloadingProgram& p, Framebuffer& target) {
         target.bind();
         Camera camera = moved ? orbit->camera() : scene->camera;
-        renderer->draw(p.program(), step, camera, scene->width, scene->height);
+        renderer->draw(p.program(), step, camera, target.width(), target.height());
+    }
+
+    // The scene's image as it fills the window, keeping its aspect.
+    void letterbox(int width, int height, int& w, int& h) const {
+        float scale = std::min(float(width) / float(scene->width), float(height) / float(scene->height));
+        w = std::max(1, int(float(scene->width) * scale)), h = std::max(1, int(float(scene->height) * scale));
+    }
+
+    bool drawsLarge() const { return !pixelExact && !((showReference || showDifference) && !reference && golden); }
+
+    void renderLarge(int width, int height) {
+        int w, h;
+        letterbox(width, height, w, h);
+        if (!large || large->width() != w || large->height() != h) {
+            large = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
+            largeReference = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
+        }
+        if (program->program()) renderScene(*program, *large);
+        if (reference && reference->program() && (showReference || showDifference))
+            renderScene(*reference, *largeReference);
     }
 
     // A compile error comes first: over the dimmed last good image, a banner
@@ -215,7 +242,12 @@ struct Runner {
             ImGui::PopStyleColor();
             ImGui::Separator();
         }
-        ImGui::Text("%.2f ms/frame, %dx%d", frameMs, scene->width, scene->height);
+        if (drawsLarge() && large)
+            ImGui::TextWrapped("%.2f ms/frame at %dx%d (P: %dx%d, as graded)", frameMs, large->width(), large->height(),
+                               scene->width, scene->height);
+        else
+            ImGui::TextWrapped("%.2f ms/frame at %dx%d, as graded (P: fill the window)", frameMs, scene->width,
+                               scene->height);
         ImGui::TextWrapped("Step %d/%d: %s", step, lab.lastStep(), lab.steps[size_t(step - 1)].title.c_str());
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         ImGui::TextWrapped("%s", lab.steps[size_t(step - 1)].note.c_str());
@@ -234,7 +266,7 @@ struct Runner {
         for (const TextureDesc& t : scene->textures) drawSamplerMenu(t.name);
         ImGui::Separator();
         const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
-        ImGui::Text("C: show %s   D: difference", against);
+        ImGui::TextWrapped("C: show %s   D: difference", against);
         const char* mine = options.solution ? "the solution" : "yours";
         ImGui::Text("showing: %s%s", showReference && (reference || golden) ? against : mine,
                     showDifference ? " (difference)" : "");
@@ -266,9 +298,8 @@ struct Runner {
     }
 
     void presentImage(int width, int height) {
-        // Letterbox the scene image into the window, keeping its aspect.
-        float scale = std::min(float(width) / float(scene->width), float(height) / float(scene->height));
-        int w = int(float(scene->width) * scale), h = int(float(scene->height) * scale);
+        int w, h;
+        letterbox(width, height, w, h);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, width, height);
         glClearColor(0.08f, 0.08f, 0.09f, 1);
@@ -276,10 +307,11 @@ struct Runner {
         glViewport((width - w) / 2, (height - h) / 2, w, h);
         glDisable(GL_DEPTH_TEST);
         present.use();
-        GLuint shown = showReference && reference ? referenceImage->colorTexture()
-                       : showReference && golden  ? golden->id()
-                                                  : image->colorTexture();
-        GLuint other = reference ? referenceImage->colorTexture() : golden ? golden->id() : image->colorTexture();
+        const bool big = drawsLarge();
+        GLuint mine = big ? large->colorTexture() : image->colorTexture();
+        GLuint theirs = big ? largeReference->colorTexture() : referenceImage->colorTexture();
+        GLuint shown = showReference && reference ? theirs : showReference && golden ? golden->id() : mine;
+        GLuint other = reference ? theirs : golden ? golden->id() : mine;
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, shown);
         glActiveTexture(GL_TEXTURE1);
@@ -312,6 +344,7 @@ struct Runner {
             updateGolden();
             if (program->program()) renderScene(*program, *image);
             if (reference && reference->program()) renderScene(*reference, *referenceImage);
+            if (drawsLarge()) renderLarge(width, height);
             presentImage(width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();

@@ -2,15 +2,17 @@
 # is the timeout in seconds (default 300).
 function(grader_test name labels)
   set(timeout 300)
+  set(cost 0)
   if(ARGC GREATER 2)
     set(timeout ${ARGV2})
+    set(cost ${ARGV2})  # the long ones start first, so ctest -j overlaps them with the rest
   endif()
   add_executable(${name} ${name}.cpp grader_test_util.cpp)
   target_compile_options(${name} PRIVATE ${TEXMAP_WARNINGS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests)
   target_link_libraries(${name} PRIVATE texmap_autograder texmap_suites texmap_labs GTest::gtest GTest::gtest_main)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests/test_util.cpp)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout} COST ${cost} LABELS "${labels}")
 endfunction()
 
 grader_test(plan_test "quick")
@@ -22,6 +24,6 @@ grader_test(rules_test "slow;gl")
 grader_test(grade_test "slow;gl")
 grader_test(robustness_test "slow;gl")
 grader_test(batch_test "slow;gl")
-grader_test(delivery_test "slow;gl")  # export, Gradescope, HTML report, goldens, mutants
+grader_test(delivery_test "slow;gl" 300)  # export, Gradescope, HTML report, goldens, mutants
 # Builds the student copy from scratch: minutes on two cores.
 grader_test(student_copy_test "slow;gl" 1500)
