@@ -42,26 +42,17 @@ double pixelError(const float* a, const float* low, const float* high) {
     return e;
 }
 
-// Yours at (x, y) against the golden interval at the best neighbour.
-double bestGoldenNear(const Pixels& yours, const Pixels& low, const Pixels& high, int x, int y) {
+// The best match within one pixel: yours at (x, y) against the golden
+// interval at each neighbour, or (fromGolden) the golden interval at (x, y)
+// against each neighbour of yours.
+double bestNear(const Pixels& yours, const Pixels& low, const Pixels& high, int x, int y, bool fromGolden) {
     double best = 1e9;
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             int nx = x + dx, ny = y + dy;
             if (nx < 0 || ny < 0 || nx >= low.w || ny >= low.h) continue;
-            best = std::min(best, pixelError(yours.at(x, y), low.at(nx, ny), high.at(nx, ny)));
-        }
-    return best;
-}
-
-// The golden interval at (x, y) against the best neighbour of yours.
-double bestYoursNear(const Pixels& yours, const Pixels& low, const Pixels& high, int x, int y) {
-    double best = 1e9;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            int nx = x + dx, ny = y + dy;
-            if (nx < 0 || ny < 0 || nx >= yours.w || ny >= yours.h) continue;
-            best = std::min(best, pixelError(yours.at(nx, ny), low.at(x, y), high.at(x, y)));
+            int yx = fromGolden ? nx : x, yy = fromGolden ? ny : y, gx = fromGolden ? x : nx, gy = fromGolden ? y : ny;
+            best = std::min(best, pixelError(yours.at(yx, yy), low.at(gx, gy), high.at(gx, gy)));
         }
     return best;
 }
@@ -90,7 +81,7 @@ ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf&
             if (plain >= 1e9) c.nonFinite++, plain = 1;
             sum += plain, sumSquares += plain * plain;
             c.maxError = std::max(c.maxError, plain);
-            double e = plain <= fail ? plain : std::max(bestGoldenNear(a, b, h, x, y), bestYoursNear(a, b, h, x, y));
+            double e = plain <= fail ? plain : std::max(bestNear(a, b, h, x, y, false), bestNear(a, b, h, x, y, true));
             if (e > c.maxNeighbourhoodError) c.maxNeighbourhoodError = e, c.worstX = x, c.worstY = y;
             if (e > fail) c.failed++;
         }

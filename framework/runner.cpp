@@ -343,8 +343,12 @@ struct Runner {
             framesToDraw--;
             updateGolden();
             if (program->program()) renderScene(*program, *image);
-            if (reference && reference->program()) renderScene(*reference, *referenceImage);
-            if (drawsLarge()) renderLarge(width, height);
+            // The solution at the scene's size only where that size is shown;
+            // yours always, for the S key's screenshot.
+            if (drawsLarge())
+                renderLarge(width, height);
+            else if (reference && reference->program())
+                renderScene(*reference, *referenceImage);
             presentImage(width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();

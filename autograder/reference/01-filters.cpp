@@ -63,7 +63,7 @@ std::vector<FunctionCase> wrapCases() {
                 FunctionCase c;
                 c.in = {int(i), int(size), mode};
                 c.expected = {wrapIndex(i, size, mode)};
-                c.call = format("wrapIndex(%ld, %ld, %s)", i, size, wrapName(mode));
+                c.call = format("wrapIndex(%ld, %ld, %s)", i, size, wrapName(mode).c_str());
                 c.group = wrapGroup(i, size, mode);
                 out.push_back(c);
             }
@@ -116,7 +116,7 @@ std::vector<FunctionCase> samplerCases(bool linear) {
                             c.tolerance = 1e-6 + (linear ? slack(a) + slack(b) : 0);
                             c.call = format("%s(%dx%d texture, uv = (%.7g, %.7g), level %d, wrap (%s, %s))",
                                             linear ? "sampleBilinear" : "sampleNearest", t.width, t.height, u, v, level,
-                                            wrapName(ws), wrapName(wt));
+                                            wrapName(ws).c_str(), wrapName(wt).c_str());
                             c.group = samplerGroup(t, u, v, a, b, linear);
                             out.push_back(c);
                         }
@@ -175,7 +175,7 @@ std::vector<FunctionCase> trilinearCases() {
                         c.tolerance = 1e-6 + 2 * (slack(double(u) * t.width) + slack(double(v) * t.height));
                         c.call = format(
                             "sampleTrilinear(%dx%d texture, uv = (%.7g, %.7g), lambda %g, lastLevel %d, wrap %s)",
-                            t.width, t.height, u, v, lambda, last, wrapName(w));
+                            t.width, t.height, u, v, lambda, last, wrapName(w).c_str());
                         c.group = t.width == 1           ? "1x1 texture"
                                   : lambda <= 0          ? "lambda <= 0"
                                   : lambda > float(last) ? "lambda past lastLevel"

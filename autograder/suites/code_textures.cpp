@@ -1,24 +1,19 @@
 #include "code_textures.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "procedural.h"
+#include "scene.h"
 #include "texture.h"
 
 namespace texmap::codes {
 
-const char* wrapName(int mode) {
-    switch (mode) {
-        case kRepeat:
-            return "REPEAT";
-        case kMirroredRepeat:
-            return "MIRRORED_REPEAT";
-        case kClampToEdge:
-            return "CLAMP_TO_EDGE";
-        default:
-            return "CLAMP_TO_BORDER";
-    }
+std::string wrapName(int mode) {
+    std::string name = texmap::wrapName(GLenum(mode));  // the scene format's "mirrored_repeat"
+    for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return name;
 }
 
 int levelWidth(int size0, int level) {

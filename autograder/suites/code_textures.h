@@ -15,7 +15,8 @@ namespace texmap::codes {
 // GL's wrap enums, as common.glsl names them.
 enum Wrap { kRepeat = 0x2901, kMirroredRepeat = 0x8370, kClampToEdge = 0x812F, kClampToBorder = 0x812D };
 inline constexpr int kWraps[4] = {kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder};
-const char* wrapName(int mode);
+// As common.glsl and a student's call write it: "MIRRORED_REPEAT".
+std::string wrapName(int mode);
 
 int levelWidth(int size0, int level);  // max(1, floor(size0 / 2^level))
 
