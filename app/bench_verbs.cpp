@@ -1,18 +1,26 @@
-// `texmap bench-grade`: how long grading takes, against what it cannot take
-// less than. Medians over runs; a benchmark, never a test.
+// `texmap bench-grade`: how long grading takes, cold (a student's files are
+// always new to the driver) and warm, against the least it can take; and
+// `texmap bench-frames`: the time per frame of every lecture step at
+// 1280x720. Medians over runs; benchmarks, never tests.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "batch.h"
 #include "context.h"
+#include "files.h"
+#include "format.h"
+#include "framebuffer.h"
 #include "functions.h"
 #include "graded.h"
 #include "grader.h"
+#include "mistakes.h"
 #include "probe.h"
 #include "renderer.h"
 #include "stats.h"
@@ -27,30 +35,47 @@ static double since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// One context, every distinct program compiled once and drawn once: the
-// least any grader of these tests must spend, measured in a child process
-// so this one never holds a GL context before forking graders.
-static double lowerBound() {
+// Mesa reads this when a context is made, in each worker: set here, before
+// any is forked, it holds for everything below.
+static void coldCache(bool cold) {
+    if (cold)
+        setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    else
+        unsetenv("MESA_SHADER_CACHE_DISABLE");
+}
+
+// The cold floor: one context, each distinct program variant the graded
+// tests need compiled once (each lab's step programs, each function's probe)
+// and each graded scene and probe drawn once, all in one process with no
+// comparing, reporting or isolation. Measured in a child, so this process
+// never holds a GL context before forking graders.
+static double floorSeconds() {
     int fds[2];
     if (pipe(fds) != 0) return -1;
     pid_t pid = fork();
     if (pid == 0) {
-        auto t0 = Clock::now();
-        auto context = createHeadless();
-        for (const TestPlan& plan : loadPlans(projectRoot())) {
-            const Lab& lab = findLab(plan.lab);
-            std::string dir = shaderDir(lab, true, "");
-            Program program = loadProgram(lab.programFiles(dir));
-            for (const TestSpec& t : plan.tests) {
-                if (t.kind == "image") {
-                    renderGraded(gradedRender(lab, t), lab, program);
-                } else if (const FunctionSuite* suite = findFunctionSuite(lab.id, t.name)) {
-                    Program probe = compileProbe(lab, *suite, dir);
-                    runProbe(*suite, probe, suite->cases());
+        close(fds[0]);
+        double seconds = -1;
+        try {
+            auto t0 = Clock::now();
+            auto context = createHeadless();
+            for (const TestPlan& plan : loadPlans(projectRoot())) {
+                const Lab& lab = findLab(plan.lab);
+                std::string dir = shaderDir(lab, true, "");
+                ProgramCache programs(lab.programFiles(dir));
+                for (const TestSpec& t : plan.tests) {
+                    if (t.kind == "image") {
+                        renderGraded(gradedRender(lab, t), lab, programs);
+                    } else if (const FunctionSuite* suite = findFunctionSuite(lab.id, t.name)) {
+                        Program probe = compileProbe(lab, *suite, dir);
+                        runProbe(*suite, probe, suite->cases());
+                    }
                 }
             }
+            seconds = since(t0);
+        } catch (const Error& e) {
+            std::fprintf(stderr, "%s\n", e.what());
         }
-        double seconds = since(t0);
         ssize_t ignored = write(fds[1], &seconds, sizeof seconds);
         (void)ignored;
         _exit(0);
@@ -63,48 +88,192 @@ static double lowerBound() {
     return seconds;
 }
 
-static int benchGrade(int runs, int batch) {
-    std::string solutions = projectRoot() + "/solutions";
-    std::vector<double> lower, full;
-    for (int i = 0; i < runs; ++i) lower.push_back(lowerBound());
-    size_t tests = 0;
-    for (int i = 0; i < runs; ++i) {
-        auto t0 = Clock::now();
-        tests = gradeSubmission(solutions, GradeOptions{}).tests.size();
-        full.push_back(since(t0));
+// A whole `texmap grade` process, as a student runs it.
+static double wholeProcess(const std::string& args) {
+    auto t0 = Clock::now();
+    std::string self = fs::read_symlink("/proc/self/exe").string();
+    std::string command = "\"" + self + "\" " + args + " > /dev/null 2>&1";
+    if (std::system(command.c_str()) != 0) return -1;
+    return since(t0);
+}
+
+// Submissions for the benchmark: the solutions, and the solutions with one
+// known mistake each (every `stride`-th of all labs' mistakes).
+struct Submissions {
+    fs::path root;
+    std::vector<fs::path> failing;
+};
+
+static Submissions makeSubmissions(int failingCount) {
+    Submissions s;
+    s.root = fs::temp_directory_path() / ("texmap-bench-" + std::to_string(getpid()));
+    fs::create_directories(s.root);
+    std::vector<std::pair<const Lab*, Mistake>> all;
+    for (const Lab& lab : allLabs())
+        for (Mistake& m : loadMistakes(lab)) all.emplace_back(&lab, std::move(m));
+    size_t stride = std::max<size_t>(1, all.size() / size_t(std::max(1, failingCount)));
+    for (size_t i = 0; i < all.size() && int(s.failing.size()) < failingCount; i += stride) {
+        fs::path dir = s.root / ("mistake-" + all[i].second.name);
+        fs::copy(projectRoot() + "/solutions", dir, fs::copy_options::recursive);
+        fs::remove_all(dir / all[i].first->id);
+        writeMistake(*all[i].first, all[i].second, shaderDir(*all[i].first, true, ""),
+                     (dir / all[i].first->id).string());
+        s.failing.push_back(dir);
     }
-    std::printf(
-        "one full submission (%zu tests), median of %d: %.2f s; lower bound %.2f s "
-        "(one context, each distinct program compiled and drawn once)\n",
-        tests, runs, median(full), median(lower));
-    fs::path tmp = fs::temp_directory_path() / ("texmap-bench-" + std::to_string(getpid()));
-    fs::create_directories(tmp / "class");
-    for (int s = 0; s < batch; ++s)
-        fs::copy(solutions, tmp / "class" / ("student" + std::to_string(s)), fs::copy_options::recursive);
+    return s;
+}
+
+static double gradeSeconds(const std::string& dir, int labsAtOnce) {
+    GradeOptions o;
+    o.labsAtOnce = labsAtOnce;
+    auto t0 = Clock::now();
+    gradeSubmission(dir, o);
+    return since(t0);
+}
+
+static void gradingTable(bool cold, int runs, const Submissions& subs, double floor) {
+    coldCache(cold);
+    const std::string solutions = projectRoot() + "/solutions";
+    if (!cold) gradeSeconds(solutions, 2), wholeProcess("grade --solution");  // fills the cache
+    std::vector<double> side, one, whole;
+    for (int i = 0; i < runs; ++i) {
+        side.push_back(gradeSeconds(solutions, 2));
+        one.push_back(gradeSeconds(solutions, 1));
+        whole.push_back(wholeProcess("grade --solution"));
+    }
+    std::vector<double> failing;
+    for (const fs::path& dir : subs.failing) {
+        if (!cold) gradeSeconds(dir.string(), 2);
+        std::vector<double> t;
+        for (int i = 0; i < runs; ++i) t.push_back(gradeSeconds(dir.string(), 2));
+        failing.push_back(median(t));
+    }
+    std::printf("\n%s shader cache%s, median of %d:\n", cold ? "cold" : "warm",
+                cold ? " (MESA_SHADER_CACHE_DISABLE=true)" : " (the same files graded once before)", runs);
+    std::printf("  solutions, labs side by side (texmap grade's default)   %6.2f s\n", median(side));
+    std::printf("  solutions, one lab at a time (grade-all's way)          %6.2f s\n", median(one));
+    std::printf("  solutions, the whole `texmap grade --solution` process  %6.2f s\n", median(whole));
+    if (!failing.empty())
+        std::printf(
+            "  failing submissions (%zu, one known mistake each)        %6.2f s median, %.2f s worst: "
+            "%.2fx the solutions\n",
+            failing.size(), median(failing), *std::max_element(failing.begin(), failing.end()),
+            median(failing) / median(side));
+    if (cold)
+        std::printf(
+            "  cold floor (defined below)                              %6.2f s: labs side by side are "
+            "%.2fx it, one at a time %.2fx\n",
+            floor, median(side) / floor, median(one) / floor);
+}
+
+// Distinct submissions (a comment of their own in every student file), a
+// known mistake in every fifth, graded as a class with 1 and 2 jobs, cold.
+static void batchTable(int batch, const Submissions& subs) {
+    coldCache(true);
+    fs::path cls = subs.root / "class";
+    for (int i = 0; i < batch; ++i) {
+        fs::path from = i % 5 == 4 && !subs.failing.empty() ? subs.failing[size_t(i / 5) % subs.failing.size()]
+                                                            : fs::path(projectRoot() + "/solutions");
+        fs::path to = cls / ("student" + std::to_string(i));
+        fs::copy(from, to, fs::copy_options::recursive);
+        for (const auto& e : fs::recursive_directory_iterator(to))
+            if (e.is_regular_file() && e.path().extension() == ".glsl")
+                std::ofstream(e.path(), std::ios::app) << "// student " << i << "\n";
+    }
+    std::printf("\nclass of %d distinct submissions (every fifth with a known mistake), cold:\n", batch);
+    double first = 0;
     for (int jobs : {1, 2}) {
         BatchOptions o;
-        o.submissions = (tmp / "class").string();
-        o.out = (tmp / ("out" + std::to_string(jobs))).string();
+        o.submissions = cls.string();
+        o.out = (subs.root / ("out" + std::to_string(jobs))).string();
         o.jobs = jobs;
         o.quiet = true;
         auto t0 = Clock::now();
         BatchSummary summary = gradeAll(o);
         double seconds = since(t0);
-        std::printf(
-            "batch of %d with --jobs %d: %.1f s (%.2f s a student; lower bound %.1f s for the batch on one core)%s\n",
-            batch, jobs, seconds, seconds / batch, median(lower) * batch, summary.failed ? ", SOME FAILED" : "");
+        if (jobs == 1) first = seconds;
+        std::printf("  texmap grade-all --jobs %d   %6.1f s (%.2f s a student)%s%s\n", jobs, seconds, seconds / batch,
+                    jobs == 2 ? format(", %.2fx faster than --jobs 1", first / seconds).c_str() : "",
+                    summary.failed ? ", SOME FAILED" : "");
     }
-    fs::remove_all(tmp);
+}
+
+static int benchGrade(int runs, int batch, int failing) {
+    Submissions subs = makeSubmissions(failing);
+    coldCache(true);
+    std::vector<double> floors;
+    for (int i = 0; i < runs; ++i) floors.push_back(floorSeconds());
+    double floor = median(floors);
+    std::printf("grading labs 1 and 2 (%zu labs), this machine: %ld cores\n", loadPlans(projectRoot()).size(),
+                sysconf(_SC_NPROCESSORS_ONLN));
+    gradingTable(true, runs, subs, floor);
+    gradingTable(false, runs, subs, floor);
+    if (batch > 0) batchTable(batch, subs);
+    std::printf(
+        "\ncold floor: one process, one context; each lab's step programs and each function's probe compiled "
+        "once, each graded scene and each probe drawn once; no comparing, reporting or isolation "
+        "(median of %d: %.2f s)\n",
+        runs, floor);
+    fs::remove_all(subs.root);
+    coldCache(false);
+    return 0;
+}
+
+// Every lecture step of every lab at 1280x720: the scene that names the
+// step, else the lab's first scene; frames after a warm-up, each ended by
+// glFinish, so the time is the whole frame's.
+static int benchFrames(int frames, int warmup) {
+    auto context = createHeadless();
+    Program::setWarnings(false);
+    std::printf("frame time per lecture step at 1280x720, median of %d frames after %d (glFinish in each), %s\n",
+                frames, warmup, context->info().renderer.c_str());
+    std::printf("%-11s %4s  %-20s %9s %7s\n", "lab", "step", "scene", "ms/frame", "fps");
+    for (const Lab& lab : allLabs()) {
+        std::string dir = shaderDir(lab, true, "");
+        ProgramCache programs(lab.programFiles(dir));
+        for (int step = 1; step <= lab.lastStep(); ++step) {
+            std::string name = lab.firstScene;
+            for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes")) {
+                Scene s = loadScene(e.path().string());
+                if (s.step == step && e.path().stem() != "bench") {
+                    name = e.path().stem().string();
+                    break;
+                }
+            }
+            Scene scene = loadScene(lab.scenePath(name));
+            scene.width = 1280, scene.height = 720;
+            SceneRenderer renderer(scene, lab);
+            Framebuffer target(1280, 720, scene.format, scene.depth);
+            target.bind();
+            std::vector<double> ms;
+            for (int i = 0; i < warmup + frames; ++i) {
+                auto t0 = Clock::now();
+                renderer.draw(programs, step, scene.camera, 1280, 720);
+                glFinish();
+                if (i >= warmup) ms.push_back(since(t0) * 1000);
+            }
+            double m = median(ms);
+            std::printf("%-11s %4d  %-20s %9.2f %7.1f%s\n", lab.id.c_str(), step, name.c_str(), m, 1000 / m,
+                        1000 / m < 30 ? "  (under 30 fps)" : "");
+        }
+    }
     return 0;
 }
 
 void addBenchVerbs(CLI::App& app, Verbs& verbs) {
-    auto runs = std::make_shared<int>(3), batch = std::make_shared<int>(50);
-    CLI::App* b =
-        app.add_subcommand("bench-grade", "Benchmark grading: one submission, and a batch with --jobs 1 and 2");
+    auto runs = std::make_shared<int>(3), batch = std::make_shared<int>(50), failing = std::make_shared<int>(6);
+    CLI::App* b = app.add_subcommand(
+        "bench-grade", "Benchmark grading, cold and warm: solutions, failing submissions, the floor, a class batch");
     b->add_option("--runs", *runs, "Runs for the medians")->check(CLI::Range(1, 50));
-    b->add_option("--batch", *batch, "Students in the batch")->check(CLI::Range(1, 1000));
-    verbs.add(b, [runs, batch] { return benchGrade(*runs, *batch); });
+    b->add_option("--batch", *batch, "Students in the class batch (0: none)")->check(CLI::Range(0, 1000));
+    b->add_option("--failing", *failing, "Failing submissions, one known mistake each")->check(CLI::Range(0, 100));
+    verbs.add(b, [runs, batch, failing] { return benchGrade(*runs, *batch, *failing); });
+
+    auto frames = std::make_shared<int>(100), warmup = std::make_shared<int>(10);
+    CLI::App* f = app.add_subcommand("bench-frames", "Benchmark the time per frame of every lecture step at 1280x720");
+    f->add_option("--frames", *frames, "Frames measured per step")->check(CLI::Range(1, 10000));
+    f->add_option("--warmup", *warmup, "Frames drawn first and not measured")->check(CLI::Range(0, 1000));
+    verbs.add(f, [frames, warmup] { return benchFrames(*frames, *warmup); });
 }
 
 }  // namespace texmap

@@ -55,8 +55,8 @@ static int render(const RenderOptions& o) {
     auto context = createHeadless(parseBackend(o.backend));
     std::string dir = shaderDir(*lab, o.solution, o.shaders);
     checkStudentFiles(*lab, dir);
-    Program program = loadProgram(lab->programFiles(dir));
-    OIIO::ImageBuf image = renderScene(scene, *lab, program, step);  // in the scene's own format
+    ProgramCache programs(lab->programFiles(dir));
+    OIIO::ImageBuf image = renderScene(scene, *lab, programs, step);  // in the scene's own format
     long bad = scene.format == ColorFormat::RGBA32F ? countNonFinite(image) : 0;
     saveImage(image, o.out);
     std::printf("%s: %dx%d, lab %s step %d, %s (%s)%s\n", o.out.c_str(), scene.width, scene.height, lab->id.c_str(),
@@ -80,8 +80,8 @@ static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
             auto t1 = std::chrono::steady_clock::now();
             const Lab& lab = allLabs().front();
             Scene scene = loadScene(lab.scenePath("bench"));
-            Program program = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
-            renderScene(scene, lab, program, lab.stepFor(scene));
+            ProgramCache programs(lab.programFiles(shaderDir(lab, true, "")));
+            renderScene(scene, lab, programs, lab.stepFor(scene));
             auto t2 = std::chrono::steady_clock::now();
             result[0] = std::chrono::duration<double, std::milli>(t1 - t0).count();
             result[1] = std::chrono::duration<double, std::milli>(t2 - t1).count();

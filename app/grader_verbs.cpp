@@ -66,6 +66,8 @@ static int mutants(const GradeOptions& options) {
         writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / lab.id).string());
         GradeOptions o = options;
         o.labs = {lab.id};
+        o.labsAtOnce = 2;  // a lab's image and function tests side by side
+        o.stopMatchingOnceNamed = true;
         return gradeSubmission(tmp.string(), o);
     };
     for (const TestPlan& plan : loadPlans(projectRoot())) {
@@ -189,6 +191,10 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
         ->check(CLI::Range(-1.0, 1.0));
     grade->add_option("--backend", g->options.backend, "Headless backend")
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    // One student's grade on a laptop: its labs side by side, one core each.
+    g->options.labsAtOnce = int(std::max(1L, std::min(2L, sysconf(_SC_NPROCESSORS_ONLN))));
+    grade->add_option("--labs-at-once", g->options.labsAtOnce, "Labs graded side by side, one worker each")
+        ->check(CLI::Range(1, 16));
     grade->get_option("--solution")->excludes("--shaders");
     verbs.add(grade, [g] { return texmap::grade(*g); });
 

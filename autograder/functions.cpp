@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 #include "error.h"
 #include "files.h"
@@ -141,15 +142,16 @@ bool registerFunctionSuite(FunctionSuite suite) {
     auto cases = std::move(suite.cases);
     suite.cases = [cases] {
         std::vector<FunctionCase> all = cases(), unique;
-        std::set<std::vector<uint32_t>> seen;  // the floats' bits, as the probe gets them (NaN too)
+        unique.reserve(all.size());
+        std::unordered_set<std::string> seen;  // the floats' bits, as the probe gets them (NaN too)
+        seen.reserve(all.size());
+        std::string key;
         for (FunctionCase& c : all) {
-            std::vector<uint32_t> key;
+            key.clear();
             for (const Value& v : c.in)
                 for (double x : v.v) {
                     float f = float(x);
-                    uint32_t bits;
-                    std::memcpy(&bits, &f, sizeof bits);
-                    key.push_back(bits);
+                    key.append(reinterpret_cast<const char*>(&f), sizeof f);
                 }
             if (seen.insert(key).second) unique.push_back(std::move(c));
         }

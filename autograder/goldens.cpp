@@ -56,11 +56,11 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
             {"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
         fs::remove_all(dir);
         writeMistake(lab, m, shaderDir(lab, true, ""), dir.string());
-        Program program = loadProgram(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
+        ProgramCache programs(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
         for (const TestSpec& t : plan.tests) {
             if (t.kind == "image") {
                 GradedRender g = gradedRender(lab, t);
-                OIIO::ImageBuf image = renderGraded(g, lab, program);
+                OIIO::ImageBuf image = renderGraded(g, lab, programs);
                 GoldenImages golden = loadGolden(g);
                 if (passes(compareImages(image, golden.low, golden.high, t.fail), t.failPercent, t.hardFail)) continue;
                 saveImage(image, mistakeImagePath(lab.id, m.name, t));
@@ -87,10 +87,10 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
 // Per channel the smallest and the largest of the golden and the solution's
 // renders with lambda shifted (graded.h); written only where a shift changes
 // a pixel at 8 bits.
-static void writeEnvelope(const GradedRender& g, const Lab& lab, Program& program, const OIIO::ImageBuf& golden) {
+static void writeEnvelope(const GradedRender& g, const Lab& lab, ProgramCache& programs, const OIIO::ImageBuf& golden) {
     OIIO::ImageBuf low = golden, high = golden;
     for (float shift : kLodEnvelopeShifts) {
-        OIIO::ImageBuf shifted = renderGraded(g, lab, program, shift);
+        OIIO::ImageBuf shifted = renderGraded(g, lab, programs, shift);
         low = OIIO::ImageBufAlgo::min(low, shifted);
         high = OIIO::ImageBufAlgo::max(high, shifted);
     }
@@ -107,7 +107,7 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
         if (!labs.empty() && std::find(labs.begin(), labs.end(), plan.lab) == labs.end()) continue;
         const Lab& lab = findLab(plan.lab);
         std::string solution = shaderDir(lab, true, "");
-        Program program = loadProgram(lab.programFiles(solution));
+        ProgramCache programs(lab.programFiles(solution));
         fs::remove_all(projectRoot() + "/autograder/golden/" + lab.id + "/lod");
         nlohmann::json manifest = {{"lab", lab.id},
                                    {"renderer", context->info().renderer},
@@ -116,11 +116,11 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
         for (const TestSpec& t : plan.tests) {
             if (t.kind != "image") continue;
             GradedRender g = gradedRender(lab, t);
-            OIIO::ImageBuf image = renderGraded(g, lab, program);  // the grader's own path: float, 8 bits on saving
+            OIIO::ImageBuf image = renderGraded(g, lab, programs);  // the grader's own path: float, 8 bits on saving
             if (long bad = countNonFinite(image))
                 throw Error(where(g.scenePath) + "the solution renders " + std::to_string(bad) + " NaN/Inf pixels");
             saveImage(image, g.goldenPath);
-            writeEnvelope(g, lab, program, image);
+            writeEnvelope(g, lab, programs, image);
             manifest["images"][goldenFile(t)] = {{"scene", t.name},
                                                  {"step", g.step},
                                                  {"scene_hash", sceneHash(g.scenePath)},

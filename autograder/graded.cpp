@@ -74,11 +74,11 @@ std::string goldenFor(const Lab& lab, const std::string& scene, int step) {
     return g.graded() && g.step == step ? g.goldenPath : "";
 }
 
-OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, Program& program, float lodShift) {
+OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift) {
     Scene scene = g.scene;
     scene.format = g.format;
     for (TextureDesc& t : scene.textures) t.sampler.lodBias += lodShift;
-    return renderScene(scene, lab, program, g.step);
+    return renderScene(scene, lab, programs, g.step);
 }
 
 }  // namespace texmap

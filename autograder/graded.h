@@ -51,6 +51,6 @@ GoldenImages loadGolden(const GradedRender& g);
 // Renders in the grader's format; `lodShift` is added to every texture's
 // LOD bias (the hardware's lambda and the lab's own alike), to check that a
 // grade does not hang on one renderer's LOD rounding.
-OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, Program& program, float lodShift = 0);
+OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift = 0);
 
 }  // namespace texmap

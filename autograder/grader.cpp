@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "error.h"
 #include "submission.h"
@@ -76,6 +77,11 @@ class WorkerPipe {
     std::string buffer_;
 };
 
+// Seconds on the monotonic clock, which a worker and its parent share.
+double secondsNow() {
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
 std::string seconds(double s) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g s", s);
@@ -89,47 +95,75 @@ TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string
     return r;
 }
 
-void gradeLab(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, const GradeOptions& options,
-              GradeResult& out) {
-    size_t next = 0;
-    while (next < plan.tests.size()) {
-        int fds[2];
-        if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
-        std::fflush(stdout), std::fflush(stderr);
-        pid_t pid = fork();
-        if (pid < 0) throw Error("cannot start a grading worker");
-        if (pid == 0) {
-            close(fds[0]);
-            runWorker(lab, plan, shaderDir, next, fds[1], options);
-        }
-        close(fds[1]);
-        WorkerPipe worker(pid, fds[0]);
+// A worker for the lab's tests [next, to), forked from this (single
+// threaded) process.
+std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t next,
+                                        size_t to, const GradeOptions& options) {
+    int fds[2];
+    if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
+    std::fflush(stdout), std::fflush(stderr);
+    pid_t pid = fork();
+    if (pid < 0) throw Error("cannot start a grading worker");
+    if (pid == 0) {
+        close(fds[0]);
+        runWorker(lab, plan, shaderDir, next, to, fds[1], options);
+    }
+    close(fds[1]);
+    return std::make_unique<WorkerPipe>(pid, fds[0]);
+}
+
+// A run of a lab's tests in one worker at a time: the whole lab, or, when
+// labs run side by side, its image tests and its function tests apart.
+struct Shard {
+    size_t lab, from, to;
+};
+
+// The lab's tests [from, to). `started`: its first worker, if it was started
+// early to run beside another; `compileErrorAt`: the test that holds the
+// lab's compiler message, once a shard has reported one.
+void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, const GradeOptions& options,
+                size_t from, size_t to, GradeResult& out, std::unique_ptr<WorkerPipe> started,
+                std::string& compileErrorAt) {
+    size_t next = from;
+    while (next < to) {
+        std::unique_ptr<WorkerPipe> pipe =
+            started ? std::move(started) : startWorker(lab, plan, shaderDir, next, to, options);
+        WorkerPipe& worker = *pipe;
         bool timedOut = false;
         nlohmann::json e = worker.next(options.setupSeconds, timedOut);
         if (e.is_object() && e.contains("compile_error")) {
             // The compiler's message once, on the lab's first test; the others point there.
-            std::string where = plan.tests[next].id();
-            out.tests.push_back(
-                blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
-            for (++next; next < plan.tests.size(); ++next)
-                out.tests.push_back(blank(lab, plan.tests[next], Verdict::CompileError,
-                                          "the lab's files do not compile: the compiler's message is under " + where));
+            if (compileErrorAt.empty()) {
+                compileErrorAt = plan.tests[next].id();
+                out.tests.push_back(
+                    blank(lab, plan.tests[next], Verdict::CompileError, e["compile_error"].get<std::string>()));
+                ++next;
+            }
+            for (; next < to; ++next)
+                out.tests.push_back(
+                    blank(lab, plan.tests[next], Verdict::CompileError,
+                          "the lab's files do not compile: the compiler's message is under " + compileErrorAt));
             return;
         }
         if (!e.is_object() || !e.contains("ready")) {
             std::string why =
                 timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds) : worker.stop();
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
-            for (; next < plan.tests.size(); ++next)
+            for (; next < to; ++next)
                 out.tests.push_back(blank(lab, plan.tests[next], timedOut ? Verdict::Timeout : Verdict::Crash,
                                           why.empty() ? "the renderer stopped before any test ran" : why));
             return;
         }
         if (out.renderer.empty()) out.renderer = e["ready"].get<std::string>();
-        while (next < plan.tests.size()) {
+        while (next < to) {
             const TestSpec& spec = plan.tests[next];
             e = worker.next(5, timedOut);  // "start" comes at once
-            if (e.is_object() && e.contains("start")) e = worker.next(spec.timeLimit, timedOut);
+            if (e.is_object() && e.contains("start")) {
+                // Timed from when the worker began the test: it may have been
+                // running beside another lab's while that one was read.
+                double began = e.value("at", secondsNow()), spent = std::max(0.0, secondsNow() - began);
+                e = worker.next(std::max(0.0, spec.timeLimit - spent), timedOut);
+            }
             if (e.is_object() && e.contains("result")) {
                 out.tests.push_back(testFromJson(e["result"]));
                 next++;
@@ -257,6 +291,32 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
     GradeResult result;
     result.submission = dir, result.hash = sub.hash, result.ignored = sub.ignored, result.notes = sub.notes;
     try {
+        // Labs whose files are all there get workers. Side by side, each lab
+        // is split into runs of one kind of test (the image tests compile
+        // the lab's programs, the function tests their probes), and up to
+        // labsAtOnce shards run at once; results are still read in order.
+        const size_t atOnce = size_t(std::max(1, options.labsAtOnce));
+        std::vector<Shard> shards;
+        for (size_t i = 0; i < labs.size(); ++i) {
+            if (sub.refused.count(labs[i]->id) || sub.missing.count(labs[i]->id)) continue;
+            const auto& tests = chosen[i]->tests;
+            for (size_t from = 0, to; from < tests.size(); from = to) {
+                for (to = from + 1; atOnce > 1 && to < tests.size() && tests[to].kind == tests[from].kind;) ++to;
+                if (atOnce == 1) to = tests.size();
+                shards.push_back({i, from, to});
+            }
+        }
+        std::vector<std::unique_ptr<WorkerPipe>> early(shards.size());
+        size_t started = 0;
+        auto startAhead = [&](size_t upTo) {
+            for (; atOnce > 1 && started < shards.size() && started < upTo; ++started) {
+                const Shard& sh = shards[started];
+                early[started] = startWorker(*labs[sh.lab], *chosen[sh.lab], sub.staging + "/" + labs[sh.lab]->id,
+                                             sh.from, sh.to, options);
+            }
+        };
+        startAhead(atOnce);
+        size_t shard = 0;
         for (size_t i = 0; i < labs.size(); ++i) {
             auto refused = sub.refused.find(labs[i]->id);
             if (refused != sub.refused.end()) {
@@ -277,7 +337,13 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
                 continue;
             }
             size_t first = result.tests.size();
-            gradeLab(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, result);
+            std::string compileErrorAt;
+            for (; shard < shards.size() && shards[shard].lab == i; ++shard) {
+                const Shard& sh = shards[shard];
+                gradeShard(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, sh.from, sh.to, result,
+                           std::move(early[shard]), compileErrorAt);
+                startAhead(shard + 1 + atOnce);
+            }
             pointAtFailingFunctions(*chosen[i], result.tests, first);
             // Messages name the student's file as it is in the submission, not the private copy.
             for (size_t t = first; t < result.tests.size(); ++t)

@@ -34,6 +34,13 @@ struct GradeOptions {
     double memoryLimitMiB = 4096;
     double setupSeconds = 30;  // context creation and compiling, per worker
     float lodShift = 0;        // added to every texture's LOD bias in image tests (graded.h)
+    // Labs graded at once, each in its own worker: one student's grade on a
+    // laptop uses its cores; a class batch keeps 1 and runs submissions side by side.
+    int labsAtOnce = 1;
+    // Compare failures with the known mistakes' signatures only until one
+    // test of a worker names a mistake: `texmap mutants` checks only the
+    // report's first hint, so the rest of the matching would change nothing.
+    bool stopMatchingOnceNamed = false;
 };
 
 struct GradeResult {
@@ -52,9 +59,9 @@ TestResult testFromJson(const nlohmann::json& j);
 nlohmann::json toJson(const GradeResult& r);
 GradeResult gradeFromJson(const nlohmann::json& j);
 
-// The worker side (worker.cpp): runs plan.tests[from..] and writes one JSON
-// line per event to `fd`. Never returns.
-[[noreturn]] void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, int fd,
-                            const GradeOptions& options);
+// The worker side (worker.cpp): runs plan.tests[from, to) and writes one
+// JSON line per event to `fd`. Never returns.
+[[noreturn]] void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, size_t to,
+                            int fd, const GradeOptions& options);
 
 }  // namespace texmap

@@ -1,7 +1,5 @@
 #include "probe.h"
 
-#include <OpenImageIO/imagebuf.h>
-
 #include "files.h"
 #include "framebuffer.h"
 #include "mesh.h"
@@ -86,22 +84,25 @@ std::string callFor(const FunctionSuite& suite, const std::vector<std::string>& 
     return code + indent + "}\n";
 }
 
-Texture inputTexture(const std::vector<FunctionCase>& cases, int inSlots) {
-    int rows = int((cases.size() + kWidth - 1) / kWidth);
-    OIIO::ImageBuf image(OIIO::ImageSpec(kWidth * inSlots, std::max(rows, 1), 4, OIIO::TypeDesc::FLOAT));
-    std::vector<float> texel(size_t(inSlots) * 4);
+// The cases' inputs, `inSlots` RGBA32F texels per case, uploaded straight
+// from floats: tens of thousands of cases need no image library.
+GLuint inputTexture(const std::vector<FunctionCase>& cases, int inSlots) {
+    const int rows = std::max(1, int((cases.size() + kWidth - 1) / kWidth)), width = kWidth * inSlots;
+    std::vector<float> texels(size_t(width) * size_t(rows) * 4, 0.0f);
     for (size_t i = 0; i < cases.size(); ++i) {
-        std::fill(texel.begin(), texel.end(), 0.0f);
-        size_t k = 0;
+        // Case i sits at texel row i / kWidth, as gl_FragCoord sees it.
+        float* at = &texels[((i / kWidth) * size_t(width) + (i % kWidth) * size_t(inSlots)) * 4];
         for (const Value& v : cases[i].in)
-            for (double x : v.v) texel[k++] = float(x);
-        int x = int(i % kWidth) * inSlots, y = int(i / kWidth);
-        for (int s = 0; s < inSlots; ++s) image.setpixel(x + s, y, &texel[size_t(s) * 4]);
+            for (double x : v.v) *at++ = float(x);
     }
-    Sampler nearest;
-    nearest.minFilter = nearest.magFilter = GL_NEAREST;
-    // AsStored: case i sits at texel row i / 64, as gl_FragCoord sees it.
-    return createTexture(image, ImageRows::AsStored, nearest);
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, rows, 0, GL_RGBA, GL_FLOAT, texels.data());
+    return id;
 }
 
 }  // namespace
@@ -171,7 +172,7 @@ std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const 
     probe.use();
     std::shared_ptr<void> keep = suite.bind ? suite.bind(probe) : nullptr;
     glActiveTexture(GL_TEXTURE0 + kInputUnit);
-    Texture inputs = inputTexture(cases, inSlots);
+    GLuint inputs = inputTexture(cases, inSlots);
     glActiveTexture(GL_TEXTURE0);
     probe.setIfActive("probeInputs", kInputUnit);
     Framebuffer target(2 * kWidth, 2 * rows, ColorFormat::RGBA32F, false);
@@ -179,18 +180,21 @@ std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const 
     static Mesh* square = nullptr;  // the worker draws many probes; one square serves them all
     if (!square) square = new Mesh(makeSquare());
     std::vector<Outputs> out(cases.size(), Outputs(size_t(outFloats)));
+    std::vector<float> pixels(size_t(2 * kWidth) * size_t(2 * rows) * 4);
     for (int slot = 0; slot * 4 < outFloats; ++slot) {
         probe.setIfActive("probeSlot", slot);
         glClearColor(0, 0, 0, 0);
         glClear(GL_COLOR_BUFFER_BIT);
         square->draw();
-        OIIO::ImageBuf image = target.read();  // top row first: flip back to GL rows
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, 2 * kWidth, 2 * rows, GL_RGBA, GL_FLOAT, pixels.data());  // GL rows: case row r at 2r
         for (size_t i = 0; i < cases.size(); ++i) {
-            float px[4];
-            image.getpixel(2 * int(i % kWidth), 2 * rows - 1 - 2 * int(i / kWidth), px, 4);
+            const float* px = &pixels[((i / kWidth) * 2 * size_t(2 * kWidth) + (i % kWidth) * 2) * 4];
             for (int c = 0; c < 4 && slot * 4 + c < outFloats; ++c) out[i][size_t(slot * 4 + c)] = px[c];
         }
     }
+    glDeleteTextures(1, &inputs);
+    TEXMAP_GL_CHECK();
     return out;
 }
 

@@ -32,6 +32,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+Sampler nearestSampler() {
+    Sampler s;
+    s.minFilter = s.magFilter = GL_NEAREST;
+    return s;
+}
+
 void send(int fd, const nlohmann::json& j) {
     std::string line = j.dump() + "\n";
     for (size_t done = 0; done < line.size();) {
@@ -46,7 +52,7 @@ class Worker {
     Worker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, int fd, const GradeOptions& options)
         : lab_(lab), plan_(plan), shaderDir_(shaderDir), fd_(fd), options_(options) {}
 
-    [[noreturn]] void run(size_t from) {
+    [[noreturn]] void run(size_t from, size_t to) {
         try {
             context_ = createHeadless(parseBackend(options_.backend));
         } catch (const Error& e) {
@@ -54,21 +60,28 @@ class Worker {
             _exit(2);
         }
         try {
-            program_ = loadProgram(lab_.programFiles(shaderDir_));
-        } catch (const Error& e) {
-            send(fd_, {{"compile_error", e.what()}});
-            _exit(0);
-        }
-        if (options_.matchMistakes) loadSignatures();
-        try {
             nlohmann::json manifest = nlohmann::json::parse(readTextFile(manifestPath(lab_.id), 16 << 20));
             findings_ = checkSource(lab_, plan_, shaderDir_, manifest.value("stubs", nlohmann::json::object()));
         } catch (const std::exception&) {
             // No manifest (no goldens yet): every test reports that on its own.
         }
+        // Each step is its own program, compiled when a test first needs it.
+        // A file that does not compile fails every program alike, so the
+        // first one these tests need (work they need anyway) stands for all.
+        programs_ = std::make_unique<ProgramCache>(lab_.programFiles(shaderDir_));
+        try {
+            compileFirstProgram(from, to);
+        } catch (const Error& e) {
+            send(fd_, {{"compile_error", e.what()}});
+            _exit(0);
+        }
+        if (options_.matchMistakes) loadSignatures();
         send(fd_, {{"ready", context_->info().renderer}});
-        for (size_t i = from; i < plan_.tests.size(); ++i) {
-            send(fd_, {{"start", i}});
+        for (size_t i = from; i < to; ++i) {
+            // When it began, on the clock the parent shares, so a test's time
+            // limit holds even while the parent reads another lab's worker.
+            double at = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+            send(fd_, {{"start", i}, {"at", at}});
             auto t0 = std::chrono::steady_clock::now();
             TestResult r;
             try {
@@ -95,9 +108,41 @@ class Worker {
     int fd_;
     GradeOptions options_;
     std::unique_ptr<HeadlessContext> context_;
-    Program program_;
+    std::unique_ptr<ProgramCache> programs_;
+    std::map<std::string, Program> probes_;                 // compiled before "ready", by suite
     nlohmann::json signatures_ = nlohmann::json::object();  // golden/<lab>/mistakes.json's "mistakes"
     SourceFindings findings_;
+    bool named_ = false;  // a test of this worker has named a known mistake
+
+    bool matching() const { return !(named_ && options_.stopMatchingOnceNamed); }
+
+    // The first image test's variant, or where these tests are all function
+    // tests, the first probe that runs (kept for its test).
+    void compileFirstProgram(size_t from, size_t to) {
+        bool images = false;
+        for (size_t i = from; i < to; ++i) images |= plan_.tests[i].kind == "image";
+        if (!images) {
+            for (size_t i = from; i < to; ++i) {
+                const FunctionSuite* suite = findFunctionSuite(lab_.id, plan_.tests[i].name);
+                if (!suite || !findings_.blocking({suite->task}).empty()) continue;
+                probes_[suite->name()] = compileProbe(lab_, *suite, shaderDir_);
+                return;
+            }
+            return;  // every function here is still the stub: nothing of the student's runs
+        }
+        std::string defines = lab_.definesFor(Specialization{lab_.lastStep()});
+        for (size_t i = from; i < to; ++i) {
+            if (plan_.tests[i].kind != "image") continue;
+            try {
+                GradedRender g = gradedRender(lab_, plan_.tests[i]);
+                defines = SceneRenderer(g.scene, lab_).defines(g.step);
+            } catch (const Error&) {
+                // A broken scene is that test's to report; the last step's program stands in.
+            }
+            break;
+        }
+        programs_->get(defines);
+    }
 
     void loadSignatures() {
         try {
@@ -124,7 +169,7 @@ class Worker {
             return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
         GoldenImages goldens = loadGolden(g);
         const OIIO::ImageBuf& golden = goldens.image;
-        OIIO::ImageBuf yours = renderGraded(g, lab_, program_, options_.lodShift);
+        OIIO::ImageBuf yours = renderGraded(g, lab_, *programs_, options_.lodShift);
         ImageComparison c = compareImages(yours, goldens.low, goldens.high, s.fail);
         bool ok = passes(c, s.failPercent, s.hardFail);
         TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");
@@ -162,8 +207,9 @@ class Worker {
                format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
         // The most specific word first: a known mistake these pixels match,
         // else the placeholder, else the scene's general hint.
-        std::string mistake = matchImageMistake(yours, c, s);
+        std::string mistake = matching() ? matchImageMistake(yours, c, s) : "";
         if (!mistake.empty()) {
+            named_ = true;
             out += "\n  this looks like a known mistake (" + mistake + "): " + signatures_[mistake].value("hint", "");
             r.metrics["mistake"] = mistake;
         } else if (placeholderShare(yours) > 0.2) {
@@ -195,15 +241,17 @@ class Worker {
         std::string blocked = findings_.blocking({suite->task});
         if (!blocked.empty()) return result(s, Verdict::Fail, s.name + ": " + blocked);
         std::vector<FunctionCase> cases = suite->cases();
-        Program probe = compileProbe(lab_, *suite, shaderDir_);
+        auto early = probes_.find(suite->name());
+        Program probe = early != probes_.end() ? std::move(early->second) : compileProbe(lab_, *suite, shaderDir_);
         std::vector<Outputs> outputs = runProbe(*suite, probe, cases);
-        if (std::string rule = hardwareRule(*suite); !rule.empty() && callsTheHardware(*suite, probe, cases, outputs))
+        FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
+        if (std::string rule = hardwareRule(*suite);
+            !rule.empty() && check.wrong && callsTheHardware(*suite, probe, cases, outputs))
             return result(s, Verdict::Fail,
                           s.name + ": breaks the lab's rule \"" + rule +
                               "\": its results change "
                               "when only the texture's own sampler settings (filter, wrap, "
                               "border, LOD bias) change, and only the hardware reads those");
-        FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
         FunctionScore score = scoreFunction(s, cases, check);
         if (!score.problem.empty()) return result(s, Verdict::Crash, "grader error: " + score.problem);
         TestResult r = result(s, check.wrong ? Verdict::Fail : Verdict::Pass, "");
@@ -224,9 +272,11 @@ class Worker {
         // these are (two mistakes can move every point alike, a transposed
         // matrix and a missing shift, and then both are named).
         for (auto& [name, sig] : signatures_.items()) {
+            if (!matching() && !r.metrics.contains("mistake")) break;
             if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
             if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
             r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
+            named_ = true;
             if (!r.metrics.contains("mistake")) r.metrics["mistake"] = name;
             r.metrics["mistakes"].push_back(name);
         }
@@ -261,29 +311,28 @@ class Worker {
         return "";
     }
 
-    // The same cases with every texture's sampler state changed (filters,
-    // wraps, border colour, LOD bias): texelFetch reads none of it, so a
-    // function that reads texels itself answers exactly as before.
+    // The same cases with every texture read under plain sampler state
+    // (nearest, repeat, no bias) instead of the probe's own: texelFetch reads
+    // none of it, so a function that reads texels itself answers exactly as
+    // before. Asked only when some case is wrong: the probe's textures are
+    // bound under hostile state (code_textures.h), where no hardware read can
+    // give the right answers, so all cases right means no hardware read that
+    // matters, and a correct submission never pays for a second variant.
     bool callsTheHardware(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases,
                           const std::vector<Outputs>& before) {
         FunctionSuite other = suite;
         other.bind = [&suite](Program& p) {
-            std::shared_ptr<void> keep = suite.bind ? suite.bind(p) : nullptr;
-            const float border[4] = {0.9f, 0.1f, 0.3f, 0.7f};
-            for (int unit = 0; unit < 7; ++unit) {
-                glActiveTexture(GLenum(GL_TEXTURE0 + unit));
-                GLint bound = 0;
-                glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-                if (!bound) continue;
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-                glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 1.5f);
-            }
-            glActiveTexture(GL_TEXTURE0);
-            return keep;
+            struct Keep {
+                std::shared_ptr<void> suite;
+                SamplerObject plain{nearestSampler()};
+                ~Keep() {
+                    for (GLuint unit = 0; unit < 7; ++unit) glBindSampler(unit, 0);
+                }
+            };
+            auto keep = std::make_shared<Keep>();
+            keep->suite = suite.bind ? suite.bind(p) : nullptr;
+            for (GLuint unit = 0; unit < 7; ++unit) glBindSampler(unit, keep->plain.id());
+            return std::shared_ptr<void>(keep);
         };
         std::vector<Outputs> after = runProbe(other, probe, cases);
         for (size_t i = 0; i < cases.size(); ++i)
@@ -295,7 +344,7 @@ class Worker {
 
 }  // namespace
 
-void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, int fd,
+void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, size_t to, int fd,
                const GradeOptions& options) {
 #if !defined(__SANITIZE_ADDRESS__)
     // ASan reserves terabytes of address space, so only plain builds get a cap.
@@ -306,7 +355,7 @@ void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDi
     // Whatever happens, the worker ends here: returning would run the
     // parent's code (and its clean-up) in this process.
     try {
-        Worker(lab, plan, shaderDir, fd, options).run(from);
+        Worker(lab, plan, shaderDir, fd, options).run(from, std::min(to, plan.tests.size()));
     } catch (...) {
     }
     _exit(4);

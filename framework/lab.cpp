@@ -70,6 +70,21 @@ int Lab::stepFor(const Scene& scene, int wanted) const {
     return step;
 }
 
+float Specialization::param(const std::string& name) const {
+    auto it = params ? params->find(name) : std::map<std::string, float>::const_iterator();
+    return params && it != params->end() ? it->second : 0.0f;
+}
+
+std::string Lab::definesFor(const Specialization& s) const {
+    return "#define STEP " + std::to_string(s.step) + "\n" + (defines ? defines(s) : "");
+}
+
+bool Lab::samplesWithHardware(int step, const std::string& texture) const {
+    if (step < 1 || step > lastStep()) return true;
+    const auto& list = steps[size_t(step - 1)].hardware;
+    return std::find(list.begin(), list.end(), texture) != list.end();
+}
+
 ProgramFiles Lab::programFiles(const std::string& dir) const {
     ProgramFiles files;
     files.vertex = {folder() + "/lab.vert"};

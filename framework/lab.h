@@ -8,18 +8,37 @@
 // fragment stage so the main file can call their functions.
 #pragma once
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "image.h"
 #include "program.h"
 #include "scene.h"
+#include "texture.h"
 
 namespace texmap {
 
 struct LabStep {
     std::string title;  // shown in the window and in `texmap demo`
     std::string note;   // one line for the lecturer: what to point at
+    // The textures this step reads through texture(), the hardware sampler:
+    // they are drawn with their own sampler state. Every other texture is
+    // bound with one canonical sampler object (texelFetch ignores filter and
+    // wrap), so scenes that differ only in those share one compiled shader.
+    std::vector<std::string> hardware;
+};
+
+// What a draw fixes at compile time: the step, and what a lab's `defines`
+// reads of the scene as it is now (the window's menus change samplers).
+struct Specialization {
+    int step = 1;
+    // A texture's sampler; null where the scene has no such texture.
+    std::function<const Sampler*(const std::string&)> sampler = [](const std::string&) -> const Sampler* {
+        return nullptr;
+    };
+    const std::map<std::string, float>* params = nullptr;  // the lab's parameters, as set
+    float param(const std::string& name) const;
 };
 
 struct LabParam {
@@ -46,6 +65,10 @@ struct Lab {
     std::vector<LabParam> params;
     // Uniforms beyond the common set (see renderer.h), e.g. model2picture.
     std::function<void(Program&, const DrawState&)> setUniforms;
+    // Lines after "#define STEP n" for a draw: the scene's choices a step's
+    // program is compiled for ("#define TEX1_MIN_FILTER 0x2703"), so it
+    // holds no branch the scene cannot take. Empty: the step alone.
+    std::function<std::string(const Specialization&)> defines;
 
     std::string folder() const;  // <root>/labs/<id>
     // <folder>/scenes/<name>.toml; a path to an existing file is returned as it is.
@@ -57,6 +80,10 @@ struct Lab {
     // The lab's program with the student files from `shaderDir`.
     ProgramFiles programFiles(const std::string& shaderDir) const;
     int lastStep() const { return int(steps.size()); }
+    // "#define STEP n\n" and the lab's own defines: what a program is compiled with.
+    std::string definesFor(const Specialization& s) const;
+    // Whether step `step` samples `texture` with the hardware (LabStep::hardware).
+    bool samplesWithHardware(int step, const std::string& texture) const;
 };
 
 // Registration: `static const bool registered = registerLab(makeLab());`

@@ -123,14 +123,11 @@ Program compileProgram(const std::vector<ShaderFile>& vertex, const std::vector<
     return program;
 }
 
+static std::vector<ShaderFile> readShaderFiles(const std::vector<std::string>& paths);
+
 Program loadProgram(const ProgramFiles& files) {
-    auto read = [](const std::vector<std::string>& paths) {
-        std::vector<ShaderFile> out;
-        for (const auto& p : paths) out.push_back({p, readTextFile(p)});
-        return out;
-    };
-    std::vector<ShaderFile> vertex = read(files.vertex);  // in order: the first missing file is named
-    std::vector<ShaderFile> fragment = read(files.fragment);
+    std::vector<ShaderFile> vertex = readShaderFiles(files.vertex);  // in order: the first missing file is named
+    std::vector<ShaderFile> fragment = readShaderFiles(files.fragment);
     return compileProgram(vertex, fragment, files.defines);
 }
 
@@ -190,30 +187,54 @@ void Program::set(const char* n, const glm::mat4& m) {
     glUniformMatrix4fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
 }
 
-ReloadingProgram::ReloadingProgram(ProgramFiles files) : files_(std::move(files)) {}
-
-void ReloadingProgram::setDefines(const std::string& defines) {
-    if (defines != files_.defines) files_.defines = defines, dirty_ = true;
+static std::vector<ShaderFile> readShaderFiles(const std::vector<std::string>& paths) {
+    std::vector<ShaderFile> out;
+    for (const auto& p : paths) out.push_back({p, readTextFile(p)});  // in order: the first missing file is named
+    return out;
 }
 
-bool ReloadingProgram::poll() {
+Program& ProgramCache::get(const std::string& defines) {
+    auto it = programs_.find(defines);
+    if (it != programs_.end()) return it->second;
+    if (!read_) {
+        vertex_ = readShaderFiles(files_.vertex);
+        fragment_ = readShaderFiles(files_.fragment);
+        read_ = true;
+    }
+    Program p = compileProgram(vertex_, fragment_, files_.defines + defines);
+    return programs_.emplace(defines, std::move(p)).first->second;
+}
+
+bool ReloadingPrograms::poll() {
     std::vector<std::filesystem::file_time_type> now;
     for (const auto* list : {&files_.vertex, &files_.fragment})
         for (const auto& path : *list) {
             std::error_code ec;
             now.push_back(std::filesystem::last_write_time(path, ec));
         }
-    if (!dirty_ && now == stamps_) return false;
+    if (polled_ && now == stamps_) return false;
+    polled_ = true;
     stamps_ = now;
-    dirty_ = false;
-    try {
-        program_ = loadProgram(files_);
-        error_.clear();
-        return true;
-    } catch (const Error& e) {
-        error_ = e.what();  // the last good program stays in program_
-        return false;
+    generation_++;
+    return true;
+}
+
+Program* ReloadingPrograms::program(const std::string& defines) {
+    Variant& v = variants_[defines];
+    if (v.generation != generation_) {
+        v.generation = generation_;
+        try {
+            ProgramFiles files = files_;
+            files.defines += defines;
+            v.program = loadProgram(files);
+            v.error.clear();
+            builds_++;
+        } catch (const Error& e) {
+            v.error = e.what();  // the last good program stays
+        }
     }
+    error_ = v.error;
+    return v.program ? &v.program : nullptr;
 }
 
 }  // namespace texmap

@@ -10,6 +10,7 @@
 #pragma once
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -88,25 +89,56 @@ Program loadProgram(const ProgramFiles& files);
 // (NVIDIA) and "ERROR: 0:17: x" (others) become "file:17:5: error: x".
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& paths);
 
-// Hot reload: poll() recompiles when any file's modification time changes.
-// A failed build keeps the last good program running and keeps the message
-// in error() until a build succeeds.
-class ReloadingProgram {
+// One set of files, compiled once per set of defines and kept: a lab's
+// step and the choices a scene fixes are defines (lab.h), so each program
+// holds only what it can reach, and a grading worker compiles each variant
+// once however many scenes use it. The files are read once, at the first
+// get(), so an edit in the middle of a grade changes nothing.
+class ProgramCache {
   public:
-    explicit ReloadingProgram(ProgramFiles files);
-    // True when a new program was built this call.
-    bool poll();
-    Program& program() { return program_; }
-    const std::string& error() const { return error_; }
+    explicit ProgramCache(ProgramFiles files) : files_(std::move(files)) {}
+    // Compiled at the first call for these defines (lines after the files'
+    // own); throws Error for a missing file, ShaderError for the driver's no.
+    Program& get(const std::string& defines);
+    size_t size() const { return programs_.size(); }  // variants compiled so far
     const ProgramFiles& files() const { return files_; }
-    void setDefines(const std::string& defines);  // forces a rebuild on the next poll
 
   private:
     ProgramFiles files_;
-    Program program_;
-    std::string error_;
+    bool read_ = false;
+    std::vector<ShaderFile> vertex_, fragment_;
+    std::map<std::string, Program> programs_;
+};
+
+// Hot reload: poll() notices a saved file, and each program is built again
+// the next time it is asked for. A failed build keeps the last good program
+// for those defines running and its message in error() until a build
+// succeeds.
+class ReloadingPrograms {
+  public:
+    explicit ReloadingPrograms(ProgramFiles files) : files_(std::move(files)) {}
+    // True when a file changed since the last call (and on the first).
+    bool poll();
+    // The program for these defines: built now if a file changed since it
+    // was built, or it never was; null only when no build has succeeded.
+    Program* program(const std::string& defines);
+    // The message of the build program() last answered from; "" if it compiled.
+    const std::string& error() const { return error_; }
+    int builds() const { return builds_; }  // successful builds so far
+    const ProgramFiles& files() const { return files_; }
+
+  private:
+    struct Variant {
+        Program program;      // the last good one, or none
+        int generation = -1;  // of the files it was last built from
+        std::string error;
+    };
+    ProgramFiles files_;
+    std::map<std::string, Variant> variants_;
     std::vector<std::filesystem::file_time_type> stamps_;
-    bool dirty_ = true;
+    int generation_ = 0, builds_ = 0;
+    bool polled_ = false;
+    std::string error_;
 };
 
 }  // namespace texmap

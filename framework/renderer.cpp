@@ -51,6 +51,29 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
         params_[name] = float(param.value);
     }
     stats_.depth = scene.depth;
+    // Nearest on whatever levels the texture has: texelFetch reads any of
+    // them, and no filter or wrap of the scene's can change what it reads.
+    Sampler canonical;
+    canonical.minFilter = GL_NEAREST_MIPMAP_NEAREST, canonical.magFilter = GL_NEAREST;
+    canonical.wrapS = canonical.wrapT = GL_CLAMP_TO_EDGE;
+    canonical_ = std::make_unique<SamplerObject>(canonical);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+std::string SceneRenderer::defines(int step) const {
+    Specialization s;
+    s.step = step;
+    s.sampler = [this](const std::string& name) -> const Sampler* {
+        auto it = textures_.find(name);
+        return it == textures_.end() ? nullptr : &it->second.sampler;
+    };
+    s.params = &params_;
+    return lab_.definesFor(s);
+}
+
+void SceneRenderer::draw(ProgramCache& programs, int step, const Camera& camera, int width, int height) {
+    draw(programs.get(defines(step)), step, camera, width, height);
 }
 
 void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) {
@@ -82,7 +105,6 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
     program.setIfActive("world2eye", world2eye);
     program.setIfActive("eye2clip", eye2clip);
     program.setIfActive("eyeWorld", glm::vec3(glm::inverse(world2eye)[3]));
-    program.setIfActive("step", step);
     program.setIfActive("viewportSize", glm::vec2(width, height));
     if (scene_.light) {
         program.setIfActive("lightWorld", scene_.light->position);
@@ -101,6 +123,7 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
             TextureSlot& slot = textures_.at(name);
             glActiveTexture(GLenum(GL_TEXTURE0 + unit));
             glBindTexture(GL_TEXTURE_2D, slot.texture.id());
+            glBindSampler(GLuint(unit), lab_.samplesWithHardware(step, name) ? 0 : canonical_->id());
             program.setIfActive(name.c_str(), int(unit));
             const Sampler& s = slot.sampler;
             program.setIfActive((name + "Wrap").c_str(), glm::ivec2(int(s.wrapS), int(s.wrapT)));
@@ -112,15 +135,17 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
         if (lab_.setUniforms) lab_.setUniforms(program, DrawState{scene_, object, world2eye, eye2clip, step});
         meshes_.at(object.mesh)->draw();
     }
+    // Leave no sampler object behind for whoever binds these units next.
+    for (GLuint unit = 0; unit < 8; ++unit) glBindSampler(unit, 0);
     glActiveTexture(GL_TEXTURE0);
     TEXMAP_GL_CHECK();
 }
 
-OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step, RenderStats* stats) {
+OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step, RenderStats* stats) {
     SceneRenderer renderer(scene, lab);
     Framebuffer target(scene.width, scene.height, scene.format, scene.depth);
     target.bind();
-    renderer.draw(program, step, scene.camera, scene.width, scene.height);
+    renderer.draw(programs, step, scene.camera, scene.width, scene.height);
     if (stats) *stats = renderer.stats();
     return target.read();
 }

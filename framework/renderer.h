@@ -10,6 +10,8 @@
 //   ivec2 NAMEFilter (min, mag), vec4 NAMEBorder, float NAMELodBias,
 //   int NAMELevels (mip levels that exist: 1 unless the min filter uses mipmaps);
 //   per lab parameter: float NAME (a scene's [params] may set only these).
+// The step is no uniform: each step is its own program (lab.h, definesFor),
+// and defines(step) says which one this scene needs now.
 #pragma once
 #include <map>
 #include <memory>
@@ -35,8 +37,15 @@ class SceneRenderer {
     // Needs a current GL context. Loads the scene's images (Error naming the
     // scene line of a texture whose file is bad).
     SceneRenderer(const Scene& scene, const Lab& lab);
-    // Draws into the bound framebuffer, `width` x `height` pixels.
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+    // What the program for `step` is compiled with, for this scene as it is now.
+    std::string defines(int step) const;
+    // Draws into the bound framebuffer, `width` x `height` pixels, with the
+    // program compiled for defines(step).
     void draw(Program& program, int step, const Camera& camera, int width, int height);
+    void draw(ProgramCache& programs, int step, const Camera& camera, int width, int height);
     // Changes a texture's sampler (the window's menus do this).
     void setSampler(const std::string& texture, const Sampler& sampler);
     Sampler sampler(const std::string& texture) const;
@@ -55,11 +64,13 @@ class SceneRenderer {
     std::map<std::string, TextureSlot> textures_;
     std::map<std::string, float> params_;
     RenderStats stats_;
+    // The sampler object of textures a step reads only with texelFetch.
+    std::unique_ptr<SamplerObject> canonical_;
 };
 
 // The image a scene renders to, headlessly, top row first: RGBA8, or RGBA32F
 // when the scene asks for a float target. Needs a current context.
-OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, Program& program, int step,
+OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,
                            RenderStats* stats = nullptr);
 
 }  // namespace texmap

@@ -56,7 +56,7 @@ struct Runner {
     std::unique_ptr<Scene> scene;
     std::unique_ptr<SceneRenderer> renderer;
     std::unique_ptr<Framebuffer> image, referenceImage;
-    std::unique_ptr<ReloadingProgram> program, reference;
+    std::unique_ptr<ReloadingPrograms> program, reference;
     std::unique_ptr<Texture> golden;  // where no solution is at hand
     std::string goldenShown;          // "scene@step" of `golden`
     Program present;
@@ -93,10 +93,10 @@ struct Runner {
         }
         std::string dir = shaderDir(lab, o.solution, o.shaders);
         checkStudentFiles(lab, dir);
-        program = std::make_unique<ReloadingProgram>(lab.programFiles(dir));
+        program = std::make_unique<ReloadingPrograms>(lab.programFiles(dir));
         std::string solutions = projectRoot() + "/solutions/" + lab.id;  // absent from a student copy
         if (!o.solution && fs::is_directory(solutions))
-            reference = std::make_unique<ReloadingProgram>(lab.programFiles(solutions));
+            reference = std::make_unique<ReloadingPrograms>(lab.programFiles(solutions));
         present = compileProgram({{"present.vert", kPresentVertex}}, {{"present.frag", kPresentFragment}});
         square = std::make_unique<Mesh>(makeSquare());
         loadCurrentScene(o.step);
@@ -184,10 +184,15 @@ struct Runner {
         std::printf("screenshot: %s.png (and -window.png)\n", base.c_str());
     }
 
-    void renderScene(ReloadingProgram& p, Framebuffer& target) {
+    // The program this step and scene need (compiled the first time, or
+    // again after a save); false when none has ever compiled.
+    bool renderScene(ReloadingPrograms& p, Framebuffer& target) {
+        Program* program = p.program(renderer->defines(step));
+        if (!program) return false;
         target.bind();
         Camera camera = moved ? orbit->camera() : scene->camera;
-        renderer->draw(p.program(), step, camera, target.width(), target.height());
+        renderer->draw(*program, step, camera, target.width(), target.height());
+        return true;
     }
 
     // The scene's image as it fills the window, keeping its aspect.
@@ -205,9 +210,8 @@ struct Runner {
             large = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
             largeReference = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
         }
-        if (program->program()) renderScene(*program, *large);
-        if (reference && reference->program() && (showReference || showDifference))
-            renderScene(*reference, *largeReference);
+        renderScene(*program, *large);
+        if (reference && (showReference || showDifference)) renderScene(*reference, *largeReference);
     }
 
     // A compile error comes first: over the dimmed last good image, a banner
@@ -329,12 +333,7 @@ struct Runner {
             // Wakes for input at once, and four times a second to look for saved files.
             window.waitEvents(framesToDraw > 0 ? 0.0 : 0.25);
             auto start = std::chrono::steady_clock::now();
-            if (program->poll()) std::printf("%s: compiled\n", lab.id.c_str()), framesToDraw = 3;
-            if (program->error() != lastError) {
-                lastError = program->error();
-                if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
-                framesToDraw = 3;
-            }
+            if (program->poll()) framesToDraw = 3;
             if (reference && reference->poll()) framesToDraw = 3;
             int width, height;
             window.framebufferSize(width, height);
@@ -342,13 +341,20 @@ struct Runner {
             if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
             framesToDraw--;
             updateGolden();
-            if (program->program()) renderScene(*program, *image);
+            int builds = program->builds();
+            renderScene(*program, *image);
             // The solution at the scene's size only where that size is shown;
             // yours always, for the S key's screenshot.
             if (drawsLarge())
                 renderLarge(width, height);
-            else if (reference && reference->program())
+            else if (reference)
                 renderScene(*reference, *referenceImage);
+            if (program->builds() != builds) std::printf("%s: compiled step %d\n", lab.id.c_str(), step);
+            if (program->error() != lastError) {
+                lastError = program->error();
+                if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
+                framesToDraw = 3;
+            }
             presentImage(width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();

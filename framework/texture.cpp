@@ -69,10 +69,27 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
                      texture.isFloat_ ? GL_FLOAT : GL_UNSIGNED_BYTE, pixels.data());
     }
     texture.levels_ = int(levels.size());
-    if (levels.size() > 1) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
+    // The levels that exist and no more, so the texture is complete under any
+    // min filter, the renderer's canonical sampler object's included.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size() - 1));
     applySampler(texture, sampler);
     TEXMAP_GL_CHECK();
     return texture;
+}
+
+SamplerObject::SamplerObject(const Sampler& s) {
+    glGenSamplers(1, &id_);
+    glSamplerParameteri(id_, GL_TEXTURE_MIN_FILTER, GLint(s.minFilter));
+    glSamplerParameteri(id_, GL_TEXTURE_MAG_FILTER, GLint(s.magFilter));
+    glSamplerParameteri(id_, GL_TEXTURE_WRAP_S, GLint(s.wrapS));
+    glSamplerParameteri(id_, GL_TEXTURE_WRAP_T, GLint(s.wrapT));
+    glSamplerParameterfv(id_, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
+    glSamplerParameterf(id_, GL_TEXTURE_LOD_BIAS, s.lodBias);
+    TEXMAP_GL_CHECK();
+}
+
+SamplerObject::~SamplerObject() {
+    if (id_) glDeleteSamplers(1, &id_);
 }
 
 float maxAnisotropy() {
@@ -85,8 +102,9 @@ float maxAnisotropy() {
 void applySampler(Texture& texture, const Sampler& s) {
     glBindTexture(GL_TEXTURE_2D, texture.id());
     if (usesMipmaps(s.minFilter) && texture.levels_ == 1) {
-        glGenerateMipmap(GL_TEXTURE_2D);
         texture.levels_ = 1 + int(std::floor(std::log2(std::max(texture.width_, texture.height_))));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, texture.levels_ - 1);  // what it generates
+        glGenerateMipmap(GL_TEXTURE_2D);
     }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(s.minFilter));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(s.magFilter));

@@ -68,6 +68,21 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
 // first time a mipmapped min filter asks for it (without it the texture is
 // incomplete and samples black). Leaves the texture bound.
 void applySampler(Texture& texture, const Sampler& sampler);
+// A GL sampler object (glGenSamplers) holding the state of `s`. Bound to a
+// unit with glBindSampler, it overrides the state of whatever texture is on
+// that unit; glBindSampler(unit, 0) gives the texture's own back.
+class SamplerObject {
+  public:
+    explicit SamplerObject(const Sampler& s);
+    ~SamplerObject();
+    SamplerObject(const SamplerObject&) = delete;
+    SamplerObject& operator=(const SamplerObject&) = delete;
+    GLuint id() const { return id_; }
+
+  private:
+    GLuint id_ = 0;
+};
+
 // Largest anisotropy the current context offers; 1 without the extension.
 float maxAnisotropy();
 

@@ -65,7 +65,7 @@ std::vector<FunctionCase> wrapCases() {
                 c.expected = {wrapIndex(i, size, mode)};
                 c.call = format("wrapIndex(%ld, %ld, %s)", i, size, wrapName(mode).c_str());
                 c.group = wrapGroup(i, size, mode);
-                out.push_back(c);
+                out.push_back(std::move(c));
             }
     return out;
 }
@@ -118,7 +118,7 @@ std::vector<FunctionCase> samplerCases(bool linear) {
                                             linear ? "sampleBilinear" : "sampleNearest", t.width, t.height, u, v, level,
                                             wrapName(ws).c_str(), wrapName(wt).c_str());
                             c.group = samplerGroup(t, u, v, a, b, linear);
-                            out.push_back(c);
+                            out.push_back(std::move(c));
                         }
     return out;
 }
@@ -154,7 +154,7 @@ std::vector<FunctionCase> lodCases() {
                           : d == glm::vec4(0)                  ? "zero footprint"
                           : bias != 0                          ? "with a bias"
                                                                : "ordinary footprints";
-                out.push_back(c);
+                out.push_back(std::move(c));
             }
     return out;
 }
@@ -180,7 +180,7 @@ std::vector<FunctionCase> trilinearCases() {
                                   : lambda <= 0          ? "lambda <= 0"
                                   : lambda > float(last) ? "lambda past lastLevel"
                                                          : "lambda between levels";
-                        out.push_back(c);
+                        out.push_back(std::move(c));
                     }
     return out;
 }

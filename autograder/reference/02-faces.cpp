@@ -22,7 +22,7 @@ std::vector<FunctionCase> uprightCases() {
             c.tolerance = 1e-6;
             c.call = format("(uprightTextureMatrix() * vec3(%g, %g, 1)).xy", s, t);
             c.group = s >= 0 && s <= 1 && t >= 0 && t <= 1 ? "corners and inside" : "outside the square";
-            out.push_back(c);
+            out.push_back(std::move(c));
         }
     return out;
 }
@@ -61,7 +61,7 @@ std::vector<FunctionCase> xyCases() {
         c.expected = {glm::dvec2(p.x, p.y)};
         c.call = format("sphereTexCoordsXY(vec3(%.7g, %.7g, %.7g))", p.x, p.y, p.z);
         c.group = sphereGroup(p);
-        out.push_back(c);
+        out.push_back(std::move(c));
     }
     return out;
 }
@@ -86,7 +86,7 @@ std::vector<FunctionCase> latLongCases() {
         c.expected = {glm::dvec2(u, v)};
         c.call = format("sphereTexCoordsLatLong(vec3(%.7g, %.7g, %.7g))", p.x, p.y, p.z);
         c.group = sphereGroup(p);
-        out.push_back(c);
+        out.push_back(std::move(c));
     }
     return out;
 }
@@ -102,7 +102,7 @@ std::vector<FunctionCase> lookupCases() {
             c.tolerance = 1e-6;
             c.call = format("lookupFace(tex, vec2(%g, %g))", s, tt);
             c.group = s >= 0 && s <= 1 && tt >= 0 && tt <= 1 ? "inside [0, 1]" : "outside [0, 1] (REPEAT)";
-            out.push_back(c);
+            out.push_back(std::move(c));
         }
     return out;
 }

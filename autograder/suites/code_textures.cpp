@@ -24,18 +24,32 @@ int CodeTexture::lastLevel() const {
     return int(std::floor(std::log2(double(std::max(width, height)))));
 }
 
+// Sampler state under which no hardware read can pass for a texel read:
+// trilinear a level and a half off, mirrored across s and a border colour
+// no texel-code texel has across t. texelFetch ignores all of it.
+Sampler hostileSampler() {
+    Sampler s;
+    s.minFilter = GL_LINEAR_MIPMAP_LINEAR, s.magFilter = GL_LINEAR;
+    s.wrapS = GL_MIRRORED_REPEAT, s.wrapT = GL_CLAMP_TO_BORDER;
+    s.border = glm::vec4(0.9f, 0.1f, 0.3f, 0.7f);
+    s.lodBias = 1.5f;
+    return s;
+}
+
 std::shared_ptr<void> bindCodeTextures(Program& probe) {
     struct Keep {
         Texture t[3];
+        SamplerObject sampler{hostileSampler()};
+        ~Keep() {
+            for (GLuint unit = 0; unit < 3; ++unit) glBindSampler(unit, 0);
+        }
     };
     auto keep = std::make_shared<Keep>();
-    Sampler s;
-    s.minFilter = GL_NEAREST_MIPMAP_NEAREST;  // complete with the explicit chain; texelFetch ignores it
-    s.magFilter = GL_NEAREST;
     for (int k = 0; k < 3; ++k) {
         glActiveTexture(GLenum(GL_TEXTURE0 + k));
         keep->t[k] =
-            createTexture(makeTexelCodeLevels(kTextures[k].width, kTextures[k].height), ImageRows::AsStored, s);
+            createTexture(makeTexelCodeLevels(kTextures[k].width, kTextures[k].height), ImageRows::AsStored, Sampler{});
+        glBindSampler(GLuint(k), keep->sampler.id());  // the same state on every unit: one compiled variant
         probe.setIfActive(kSamplers[k], k);
     }
     glActiveTexture(GL_TEXTURE0);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "functions.h"
+#include "texture.h"
 
 namespace texmap::codes {
 
@@ -32,7 +33,11 @@ inline const CodeTexture kTextures[3] = {{8, 8, kBorder}, {7, 5, kBorder}, {1, 1
 // initialization, when another file's vector may not be constructed yet.
 inline constexpr const char* kSamplers[3] = {"code8x8", "code7x5", "code1x1"};
 
-// The three chains on units 0..2, as the sampler probes' `t` chooses them.
+// The state the sampler probes' textures are read under: where a function
+// reads them with the hardware instead of texelFetch, it cannot be right.
+Sampler hostileSampler();
+// The three chains on units 0..2, as the sampler probes' `t` chooses them,
+// each read through one sampler object with hostileSampler()'s state.
 std::shared_ptr<void> bindCodeTextures(Program& probe);
 // One 8x8 level-0 code texture on unit 0, NEAREST: lab 2's lookup test.
 std::shared_ptr<void> bindLookupTexture(Program& probe);

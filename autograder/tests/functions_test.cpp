@@ -82,6 +82,7 @@ void compareWithHardware(const char* function, GLenum filter, double bound) {
         hardware.bind = [&](Program& probe) {
             std::shared_ptr<void> keep = student.bind(probe);
             for (int unit = 0; unit < 3; ++unit) {
+                glBindSampler(GLuint(unit), 0);  // the texture's own state below, not the probe's sampler object
                 glActiveTexture(GLenum(GL_TEXTURE0 + unit));
                 glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
                 glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <thread>
 
 #include "test_util.h"
@@ -69,26 +70,48 @@ TEST(Program, UniformLookupIsCachedAndMissingIsMinusOne) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
-TEST(ReloadingProgram, KeepsLastGoodProgramAndShowsTheError) {
+TEST(ProgramCache, CompilesEachSetOfDefinesOnceAndKeepsIt) {
+    auto context = createHeadless();
+    test::TempDir dir;
+    std::string vert = dir.file("lab.vert", kVertex);
+    std::string frag = dir.file("lab.frag", "out vec4 c;\nvoid main() { c = vec4(float(STEP) / 4.0); }\n");
+    ProgramCache cache({{vert}, {frag}, ""});
+    GLuint two = cache.get("#define STEP 2\n").id();
+    EXPECT_NE(cache.get("#define STEP 3\n").id(), two);
+    EXPECT_EQ(cache.get("#define STEP 2\n").id(), two);
+    EXPECT_EQ(cache.size(), 2u);
+    // Read once: a file changed or gone after the first compile changes nothing.
+    std::filesystem::remove(frag);
+    EXPECT_GT(cache.get("#define STEP 1\n").id(), 0u);
+    EXPECT_THROW(cache.get("#define NOT_STEP 1\n"), ShaderError) << "STEP undefined must not compile";
+}
+
+TEST(ReloadingPrograms, KeepsLastGoodProgramAndShowsTheError) {
     auto context = createHeadless();
     test::TempDir dir;
     std::string vert = dir.file("lab.vert", kVertex);
     std::string frag = dir.file("student.frag", "out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
-    ReloadingProgram reloading({{vert}, {frag}, ""});
+    ReloadingPrograms reloading({{vert}, {frag}, ""});
     ASSERT_TRUE(reloading.poll());
-    GLuint good = reloading.program().id();
+    ASSERT_NE(reloading.program(""), nullptr);
+    GLuint good = reloading.program("")->id();
+    EXPECT_EQ(reloading.builds(), 1) << "asking again compiles nothing";
     EXPECT_FALSE(reloading.poll());  // nothing changed
     // File times have a resolution; make sure the new write is newer.
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     dir.file("student.frag", "out vec4 c;\nvoid main() {\n  c = vec4(oops);\n}\n");
     std::filesystem::last_write_time(frag, std::filesystem::file_time_type::clock::now() + std::chrono::seconds(1));
-    EXPECT_FALSE(reloading.poll());
-    EXPECT_EQ(reloading.program().id(), good);
+    EXPECT_TRUE(reloading.poll());
+    ASSERT_NE(reloading.program(""), nullptr);
+    EXPECT_EQ(reloading.program("")->id(), good) << "the last good program keeps running";
     EXPECT_NE(reloading.error().find("student.frag:3"), std::string::npos) << reloading.error();
+    EXPECT_EQ(reloading.program("#define X 1\n"), nullptr) << "no good build of these defines yet";
     dir.file("student.frag", "out vec4 c;\nvoid main() { c = vec4(0.5); }\n");
     std::filesystem::last_write_time(frag, std::filesystem::file_time_type::clock::now() + std::chrono::seconds(2));
     EXPECT_TRUE(reloading.poll());
+    ASSERT_NE(reloading.program(""), nullptr);
     EXPECT_TRUE(reloading.error().empty());
+    EXPECT_EQ(reloading.builds(), 2);
 }
 
 }  // namespace

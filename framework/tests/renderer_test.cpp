@@ -14,10 +14,10 @@ namespace {
 TEST(Renderer, CreatesOnlyWhatTheSceneNeeds) {
     auto context = createHeadless();
     const Lab& lab = findLab("01-filters");
-    Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
     auto stats = [&](const char* scene) {
         RenderStats s;
-        renderScene(loadScene(lab.scenePath(scene)), lab, program, 5, &s);
+        renderScene(loadScene(lab.scenePath(scene)), lab, programs, 5, &s);
         return s;
     };
     RenderStats closeup = stats("closeup");
@@ -28,7 +28,7 @@ TEST(Renderer, CreatesOnlyWhatTheSceneNeeds) {
     EXPECT_EQ(stats("plane").mipChains, 1);
     EXPECT_EQ(stats("two-textures").textures, 2);
     const Lab& faces = findLab("02-faces");
-    Program sphere = loadProgram(faces.programFiles(test::referenceShaders(faces)));
+    ProgramCache sphere(faces.programFiles(test::referenceShaders(faces)));
     RenderStats s;
     renderScene(loadScene(faces.scenePath("seam")), faces, sphere, 4, &s);
     EXPECT_TRUE(s.depth);

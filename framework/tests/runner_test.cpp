@@ -58,14 +58,14 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
               0);
     Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
     auto context = createHeadless(Backend::OSMesa);
-    Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
     for (int step = 1; step <= lab.lastStep(); ++step) {
         // Step 1 is where the runner starts; Right moves on, as a lecturer would.
         ASSERT_EQ(sh(step == 1 ? "xdotool key s" : "xdotool key Right s"), 0);
         std::string shot = dir.path + "/texmap-01-filters-plane-step" + std::to_string(step) + ".png";
         ASSERT_TRUE(waitForFile(shot, 10)) << shot;
         OIIO::ImageBuf windowed = loadImage(shot);
-        OIIO::ImageBuf headless = renderScene(scene, lab, program, step);
+        OIIO::ImageBuf headless = renderScene(scene, lab, programs, step);
         auto cmp = OIIO::ImageBufAlgo::compare(windowed, headless, 0.0f, 0.0f);
         EXPECT_EQ(cmp.nfail, 0u) << "step " << step << ": max error " << cmp.maxerror;
     }

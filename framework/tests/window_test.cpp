@@ -21,12 +21,12 @@ OIIO::ImageBuf renderInWindow(const Scene& scene, const Lab& lab, int step) {
     window.framebufferSize(w, h);
     EXPECT_EQ(w, scene.width);
     EXPECT_EQ(h, scene.height);
-    Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
     SceneRenderer renderer(scene, lab);
     // The runner's path: draw off-screen, then copy to the window.
     Framebuffer target(w, h, ColorFormat::RGBA8, scene.depth);
     target.bind();
-    renderer.draw(program, step, scene.camera, w, h);
+    renderer.draw(programs, step, scene.camera, w, h);
     target.blitTo(0);
     glFinish();
     // Read the back buffer before swapping: after a swap its contents are undefined.
@@ -42,8 +42,8 @@ TEST(Window, ShowsTheSamePixelsAsTheHeadlessRender) {
     OIIO::ImageBuf headless;
     {
         auto context = createHeadless(Backend::OSMesa);
-        Program program = loadProgram(lab.programFiles(test::referenceShaders(lab)));
-        headless = renderScene(scene, lab, program, 5);
+        ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
+        headless = renderScene(scene, lab, programs, 5);
     }
     // Alpha is left out: a window's default framebuffer may have none.
     OIIO::ImageBuf a = OIIO::ImageBufAlgo::channels(windowed, 3, {0, 1, 2});

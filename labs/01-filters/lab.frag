@@ -1,27 +1,32 @@
 // Lab 1 main fragment shader (provided). Calls your functions in
 // filters.glsl according to the lecture step, and lays out the comparisons.
+//
+// Each step is its own program: the framework compiles this file with
+// "#define STEP n" and the scene's choices, so a step holds only the code it
+// shows:
+//   STEP             the lecture step, 1 to 7
+//   TEX1_MIN_FILTER  tex1's filters, as GL's numbers (common.glsl names them)
+//   TEX1_MAG_FILTER
+//   USE_TEX2         1 when the scene has tex2 and its useTex2 is on, else 0
 in vec2 fTexCoords;
 out vec4 outColor;
 
 uniform sampler2D tex1;
 uniform sampler2D tex2;
 uniform ivec2 tex1Wrap;
-uniform ivec2 tex1Filter;  // (min, mag)
 uniform vec4 tex1Border;
 uniform float tex1LodBias;
 uniform int tex1Levels;  // mip levels that exist: 1 unless tex1's min filter uses mipmaps
-uniform int step;
 uniform vec2 viewportSize;
-uniform float useTex2;   // 1: multiply by tex2, as the lecture's shader does
 uniform float diffGain;  // how much the difference view amplifies
 uniform float split;     // where the side-by-side view splits, 0..1
 
-
-// Your samplers, put together the way GL does for tex1's min and mag filters.
-vec4 yourSampler(vec2 uv) {
-    ivec2 size = textureSize(tex1, 0);
-    float lambda = levelOfDetail(dFdx(uv), dFdy(uv), size, tex1LodBias);
-    int minFilter = tex1Filter.x, magFilter = tex1Filter.y;
+#if STEP >= 5
+// Your samplers, put together the way GL does for tex1's min and mag
+// filters. The filters are constants here, so the compiler drops every
+// branch this scene cannot take.
+vec4 yourSampler(vec2 uv, float lambda) {
+    const int minFilter = TEX1_MIN_FILTER, magFilter = TEX1_MAG_FILTER;
     // The spec moves the switch-over to 0.5 in this one case, so that the
     // picture does not jump as lambda crosses zero.
     float c = (magFilter == LINEAR && (minFilter == NEAREST_MIPMAP_NEAREST ||
@@ -46,22 +51,33 @@ vec4 yourSampler(vec2 uv) {
     return minFilter == NEAREST_MIPMAP_NEAREST ? sampleNearest(tex1, uv, level, tex1Wrap, tex1Border)
                                                : sampleBilinear(tex1, uv, level, tex1Wrap, tex1Border);
 }
+#endif
 
 void main() {
     vec2 uv = fTexCoords;
-    vec4 hardware = texture(tex1, uv);
-    vec4 second = useTex2 > 0.5 ? texture(tex2, uv) : vec4(1.0);
-    // Derivatives must be taken in uniform control flow, so every step
-    // computes lambda here, before any branch.
+    // Derivatives need the whole 2x2 pixel quad, so lambda is computed here,
+    // outside any branch.
     float lambda = levelOfDetail(dFdx(uv), dFdy(uv), textureSize(tex1, 0), tex1LodBias);
-    vec4 yours = yourSampler(uv);
-    vec4 color;
-    if (step == 1) color = hardware;
-    else if (step == 2) color = sampleNearest(tex1, uv, 0, tex1Wrap, tex1Border);
-    else if (step == 3) color = sampleBilinear(tex1, uv, 0, tex1Wrap, tex1Border);
-    else if (step == 4) color = sampleTrilinear(tex1, uv, lambda, tex1Levels - 1, tex1Wrap, tex1Border);
-    else if (step == 5) color = yours;
-    else if (step == 6) color = gl_FragCoord.x < split * viewportSize.x ? hardware : yours;
-    else color = vec4(min(abs(hardware - yours).rgb * diffGain, vec3(1.0)), 1.0);
-    outColor = step == 7 ? color : color * second;
+#if STEP == 1 || STEP >= 6
+    vec4 hardware = texture(tex1, uv);  // also before any branch: it takes derivatives too
+#endif
+#if STEP == 1
+    vec4 color = hardware;
+#elif STEP == 2
+    vec4 color = sampleNearest(tex1, uv, 0, tex1Wrap, tex1Border);
+#elif STEP == 3
+    vec4 color = sampleBilinear(tex1, uv, 0, tex1Wrap, tex1Border);
+#elif STEP == 4
+    vec4 color = sampleTrilinear(tex1, uv, lambda, tex1Levels - 1, tex1Wrap, tex1Border);
+#elif STEP == 5
+    vec4 color = yourSampler(uv, lambda);
+#elif STEP == 6
+    vec4 color = gl_FragCoord.x < split * viewportSize.x ? hardware : yourSampler(uv, lambda);
+#else
+    vec4 color = vec4(min(abs(hardware - yourSampler(uv, lambda)).rgb * diffGain, vec3(1.0)), 1.0);
+#endif
+#if USE_TEX2 && STEP != 7
+    color *= texture(tex2, uv);  // as the lecture's shader does
+#endif
+    outColor = color;
 }

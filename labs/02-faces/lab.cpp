@@ -15,12 +15,20 @@ Lab makeLab() {
     lab.libraryFiles = {"common.glsl"};
     lab.studentFiles = {"faces.glsl"};
     lab.steps = {
-        {"Square, the lecture's table: lookupFace", "row 0 of the image is its top, and the table gives it t = 0"},
-        {"Square, st from position and a texture matrix", "without the matrix the picture is upside down"},
-        {"Sphere, x and y as texture coordinates", "the lecture's first try: stretched at the sides, mirrored behind"},
-        {"Sphere, latitude and longitude, texture()", "right everywhere but one thin line where u jumps from 1 to 0"},
-        {"Sphere, latitude and longitude, seamless", "textureGrad with derivatives that do not jump: no line"},
-        {"Difference of steps 4 and 5, amplified", "black everywhere but the seam"},
+        {"Square, the lecture's table: lookupFace",
+         "row 0 of the image is its top, and the table gives it t = 0",
+         {"tex1"}},
+        {"Square, st from position and a texture matrix", "without the matrix the picture is upside down", {"tex1"}},
+        {"Sphere, x and y as texture coordinates",
+         "the lecture's first try: stretched at the sides, mirrored behind",
+         {"tex1"}},
+        {"Sphere, latitude and longitude, texture()",
+         "right everywhere but one thin line where u jumps from 1 to 0",
+         {"tex1"}},
+        {"Sphere, latitude and longitude, seamless",
+         "textureGrad with derivatives that do not jump: no line",
+         {"tex1"}},
+        {"Difference of steps 4 and 5, amplified", "black everywhere but the seam", {"tex1"}},
     };
     lab.params = {
         {"diffGain", 1, 64, 8, "amplification of the difference view"},

@@ -45,7 +45,7 @@ TEST(Labs, StubsCompileRunAndShowThePlaceholder) {
     auto context = createHeadless();
     Program::setWarnings(false);
     for (const Lab& lab : allLabs()) {
-        Program stub = loadProgram(lab.programFiles(shaderDir(lab, false, "")));
+        ProgramCache stub(lab.programFiles(shaderDir(lab, false, "")));
         double most = 0;
         for (const auto& path : scenesOf(lab)) {
             Scene scene = loadScene(path);
@@ -64,7 +64,7 @@ TEST(Labs, SolutionsRenderEverySceneAtEveryStepWithoutNaNOrInf) {
     auto context = createHeadless();
     int images = 0;
     for (const Lab& lab : allLabs()) {
-        Program solution = loadProgram(lab.programFiles(shaderDir(lab, true, "")));
+        ProgramCache solution(lab.programFiles(shaderDir(lab, true, "")));
         for (const auto& path : scenesOf(lab)) {
             Scene scene = loadScene(path);
             scene.format = ColorFormat::RGBA32F;
