@@ -171,6 +171,7 @@ static void gradingTable(bool cold, int runs, const Submissions& subs, double fl
 static void batchTable(int batch, const Submissions& subs) {
     coldCache(true);
     fs::path cls = subs.root / "class";
+    fs::create_directories(cls);
     for (int i = 0; i < batch; ++i) {
         fs::path from = i % 5 == 4 && !subs.failing.empty() ? subs.failing[size_t(i / 5) % subs.failing.size()]
                                                             : fs::path(projectRoot() + "/solutions");
@@ -198,22 +199,24 @@ static void batchTable(int batch, const Submissions& subs) {
     }
 }
 
-static int benchGrade(int runs, int batch, int failing) {
+static int benchGrade(int runs, int batch, int failing, bool batchOnly) {
     Submissions subs = makeSubmissions(failing);
-    coldCache(true);
-    std::vector<double> floors;
-    for (int i = 0; i < runs; ++i) floors.push_back(floorSeconds());
-    double floor = median(floors);
     std::printf("grading labs 1 and 2 (%zu labs), this machine: %ld cores\n", loadPlans(projectRoot()).size(),
                 sysconf(_SC_NPROCESSORS_ONLN));
-    gradingTable(true, runs, subs, floor);
-    gradingTable(false, runs, subs, floor);
+    if (!batchOnly) {
+        coldCache(true);
+        std::vector<double> floors;
+        for (int i = 0; i < runs; ++i) floors.push_back(floorSeconds());
+        double floor = median(floors);
+        gradingTable(true, runs, subs, floor);
+        gradingTable(false, runs, subs, floor);
+        std::printf(
+            "\ncold floor: one process, one context; each lab's step programs and each function's probe compiled "
+            "once (its cases generated), each graded scene and each probe drawn once; no comparing, reporting or "
+            "isolation (median of %d: %.2f s)\n",
+            runs, floor);
+    }
     if (batch > 0) batchTable(batch, subs);
-    std::printf(
-        "\ncold floor: one process, one context; each lab's step programs and each function's probe compiled "
-        "once, each graded scene and each probe drawn once; no comparing, reporting or isolation "
-        "(median of %d: %.2f s)\n",
-        runs, floor);
     fs::remove_all(subs.root);
     coldCache(false);
     return 0;
@@ -232,14 +235,15 @@ static int benchFrames(int frames, int warmup) {
         std::string dir = shaderDir(lab, true, "");
         ProgramCache programs(lab.programFiles(dir));
         for (int step = 1; step <= lab.lastStep(); ++step) {
-            std::string name = lab.firstScene;
-            for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes")) {
-                Scene s = loadScene(e.path().string());
-                if (s.step == step && e.path().stem() != "bench") {
-                    name = e.path().stem().string();
-                    break;
-                }
-            }
+            // The first scene if it is graded at this step, else the first by
+            // name that is, else the first scene.
+            std::vector<std::string> named;
+            for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes"))
+                if (e.path().extension() == ".toml" && loadScene(e.path().string()).step == step)
+                    named.push_back(e.path().stem().string());
+            std::sort(named.begin(), named.end());
+            std::string name = named.empty() || std::count(named.begin(), named.end(), lab.firstScene) ? lab.firstScene
+                                                                                                       : named.front();
             Scene scene = loadScene(lab.scenePath(name));
             scene.width = 1280, scene.height = 720;
             SceneRenderer renderer(scene, lab);
@@ -262,12 +266,14 @@ static int benchFrames(int frames, int warmup) {
 
 void addBenchVerbs(CLI::App& app, Verbs& verbs) {
     auto runs = std::make_shared<int>(3), batch = std::make_shared<int>(50), failing = std::make_shared<int>(6);
+    auto batchOnly = std::make_shared<bool>(false);
     CLI::App* b = app.add_subcommand(
         "bench-grade", "Benchmark grading, cold and warm: solutions, failing submissions, the floor, a class batch");
     b->add_option("--runs", *runs, "Runs for the medians")->check(CLI::Range(1, 50));
     b->add_option("--batch", *batch, "Students in the class batch (0: none)")->check(CLI::Range(0, 1000));
     b->add_option("--failing", *failing, "Failing submissions, one known mistake each")->check(CLI::Range(0, 100));
-    verbs.add(b, [runs, batch, failing] { return benchGrade(*runs, *batch, *failing); });
+    b->add_flag("--batch-only", *batchOnly, "Only the class batch");
+    verbs.add(b, [runs, batch, failing, batchOnly] { return benchGrade(*runs, *batch, *failing, *batchOnly); });
 
     auto frames = std::make_shared<int>(100), warmup = std::make_shared<int>(10);
     CLI::App* f = app.add_subcommand("bench-frames", "Benchmark the time per frame of every lecture step at 1280x720");

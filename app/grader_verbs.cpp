@@ -50,37 +50,48 @@ static int grade(GradeArgs& a) {
     return 0;  // a low score is not an error: the verdicts say it
 }
 
-// Every known mistake must fail at least one test; the solution must pass all.
+// Every known mistake must fail at least one test and its report's first
+// hint must name it; every correct variant must keep full marks; the
+// solution must pass all. Each lab's mistakes and variants are graded as a
+// class (grade-all, two at a time), each only on its own lab.
 static int mutants(const GradeOptions& options) {
-    int caught = 0, total = 0, namedFirst = 0;
-    std::vector<std::string> unnamed;
     GradeResult solution = gradeSubmission(projectRoot() + "/solutions", options);
     bool solutionPasses = std::all_of(solution.tests.begin(), solution.tests.end(),
                                       [](const TestResult& t) { return t.verdict == Verdict::Pass; });
     std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
                 solution.maxScore());
     fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
-    // The solution with a change list applied, graded as that lab's submission.
-    auto gradeChanged = [&](const Lab& lab, const Mistake& m) {
-        fs::remove_all(tmp);
-        writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / lab.id).string());
-        GradeOptions o = options;
-        o.labs = {lab.id};
-        o.labsAtOnce = 2;  // a lab's image and function tests side by side
-        o.stopMatchingOnceNamed = true;
-        return gradeSubmission(tmp.string(), o);
-    };
+    int caught = 0, total = 0, namedFirst = 0, accepted = 0, variants = 0;
+    std::vector<std::string> unnamed;
     for (const TestPlan& plan : loadPlans(projectRoot())) {
         const Lab& lab = findLab(plan.lab);
-        for (const Mistake& m : loadMistakes(lab)) {
-            GradeResult r = gradeChanged(lab, m);
+        std::vector<Mistake> mistakes = loadMistakes(lab), correct = loadVariants(lab);
+        // One "student" per change: m-NAME for a mistake, v-NAME for a variant.
+        fs::remove_all(tmp);
+        for (const Mistake& m : mistakes)
+            writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / "class" / ("m-" + m.name) / lab.id).string());
+        for (const Mistake& v : correct)
+            writeMistake(lab, v, shaderDir(lab, true, ""), (tmp / "class" / ("v-" + v.name) / lab.id).string());
+        BatchOptions b;
+        b.submissions = (tmp / "class").string(), b.out = (tmp / "out").string();
+        b.jobs = 2, b.quiet = true;
+        b.grade = options;
+        b.grade.labs = {lab.id};
+        b.grade.stopMatchingOnceNamed = true;  // only the first hint is checked here
+        if (gradeAll(b).failed) throw Error("grading the mutants of " + lab.id + " failed (see above)");
+        auto result = [&](const std::string& student) {
+            std::string dir = b.out + "/students/" + student;
+            return std::make_pair(gradeFromJson(nlohmann::json::parse(readTextFile(dir + "/result.json", 64 << 20))),
+                                  readTextFile(dir + "/report.txt", 64 << 20));
+        };
+        for (const Mistake& m : mistakes) {
+            auto [r, text] = result("m-" + m.name);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
             total++;
             if (!failed.empty()) caught++;
             // The report's first hint must be the one that names this mistake.
-            std::string text = formatText(r, false);
             size_t fix = text.find("What to fix:");
             size_t hint = text.find("hint", fix == std::string::npos ? 0 : fix);
             size_t named = text.find("known mistake (" + m.name + ")", fix == std::string::npos ? 0 : fix);
@@ -92,13 +103,9 @@ static int mutants(const GradeOptions& options) {
             for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
             if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
         }
-    }
-    // The mirror image: every correct variant must keep every point.
-    int accepted = 0, variants = 0;
-    for (const TestPlan& plan : loadPlans(projectRoot())) {
-        const Lab& lab = findLab(plan.lab);
-        for (const Mistake& v : loadVariants(lab)) {
-            GradeResult r = gradeChanged(lab, v);
+        // The mirror image: every correct variant must keep every point.
+        for (const Mistake& v : correct) {
+            GradeResult r = result("v-" + v.name).first;
             variants++;
             bool full = r.score() == r.maxScore();
             accepted += full;

@@ -12,6 +12,7 @@
 #include "error.h"
 #include "files.h"
 #include "formats.h"
+#include "functions.h"
 #include "program.h"
 #include "report_html.h"
 #include "submission.h"
@@ -101,6 +102,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
         if (e.is_directory() && !e.is_symlink()) students.push_back(e.path().filename().string());
     std::sort(students.begin(), students.end());
     std::string grader = graderKey();
+    prepareFunctionCases();  // once here, not once per student
     BatchSummary summary;
     std::map<pid_t, std::string> running;
     auto reap = [&](bool block) {

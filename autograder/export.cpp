@@ -140,8 +140,10 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
         if (e.is_regular_file() && e.path().string().find("/mistakes/") == std::string::npos &&
             hiddenGoldens.count(goldenOf(fs::relative(e.path(), root))))
             hiddenImages[fs::relative(e.path(), root).string()] = loadImage(e.path().string());
+    // The architecture page follows the instructor's repository (solutions,
+    // `./texmap test`, the references): commands a student copy cannot run.
     std::set<std::string> instructorOnly = {"docs/instructor-guide.md", "docs/adding-a-lab.md", "docs/benchmarks.md",
-                                            "docs/templates/student-readme.md"};
+                                            "docs/architecture.md", "docs/templates/student-readme.md"};
     for (const auto& e : fs::recursive_directory_iterator(root / "docs/figures"))
         if (e.path().filename() == "render.sh") instructorOnly.insert(fs::relative(e.path(), root).string());
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {

@@ -138,9 +138,13 @@ bool registerFunctionSuite(FunctionSuite suite) {
     for (const GlslParam& p : suite.parsed.params) samplerInput |= p.type == GlslType::Sampler2D;
     if (samplerInput && suite.samplers.empty())
         throw Error("function suite " + suite.parsed.name + ": a sampler2D input needs the samplers it chooses among");
-    // The same inputs twice would count one mistake twice.
+    // The same inputs twice would count one mistake twice. Made once per
+    // process: a batch makes them before it forks, and every grade shares them.
     auto cases = std::move(suite.cases);
-    suite.cases = [cases] {
+    auto made = std::make_shared<std::vector<FunctionCase>>();
+    auto done = std::make_shared<bool>(false);
+    suite.cases = [cases, made, done] {
+        if (*done) return *made;
         std::vector<FunctionCase> all = cases(), unique;
         unique.reserve(all.size());
         std::unordered_set<std::string> seen;  // the floats' bits, as the probe gets them (NaN too)
@@ -155,10 +159,16 @@ bool registerFunctionSuite(FunctionSuite suite) {
                 }
             if (seen.insert(key).second) unique.push_back(std::move(c));
         }
-        return unique;
+        *made = std::move(unique);
+        *done = true;
+        return *made;
     };
     suites().push_back(std::move(suite));
     return true;
+}
+
+void prepareFunctionCases() {
+    for (const auto& s : suites()) s.cases();
 }
 
 const FunctionSuite* findFunctionSuite(const std::string& lab, const std::string& name) {

@@ -78,6 +78,9 @@ std::string recordedCasesPath(const std::string& lab);
 nlohmann::json recordVisibleCases(const FunctionSuite& suite, size_t perGroup);
 // How many of the suite's cases this copy does not have (0 with the references).
 long casesNotHere(const FunctionSuite& suite);
+// Every suite's cases made now, in this process: before a batch forks its
+// graders, so that they share one copy instead of each making its own.
+void prepareFunctionCases();
 const FunctionSuite* findFunctionSuite(const std::string& lab, const std::string& name);
 std::vector<const FunctionSuite*> functionSuites(const std::string& lab);
 

@@ -37,9 +37,9 @@ struct GradeOptions {
     // Labs graded at once, each in its own worker: one student's grade on a
     // laptop uses its cores; a class batch keeps 1 and runs submissions side by side.
     int labsAtOnce = 1;
-    // Compare failures with the known mistakes' signatures only until one
-    // test of a worker names a mistake: `texmap mutants` checks only the
-    // report's first hint, so the rest of the matching would change nothing.
+    // Compare failed images with the known mistakes' images only until one
+    // image test of a worker names a mistake: `texmap mutants` checks only
+    // the report's first hint, which those later matches cannot change.
     bool stopMatchingOnceNamed = false;
 };
 

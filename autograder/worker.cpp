@@ -112,8 +112,10 @@ class Worker {
     std::map<std::string, Program> probes_;                 // compiled before "ready", by suite
     nlohmann::json signatures_ = nlohmann::json::object();  // golden/<lab>/mistakes.json's "mistakes"
     SourceFindings findings_;
-    bool named_ = false;  // a test of this worker has named a known mistake
+    bool named_ = false;  // an image test of this worker has named a known mistake
 
+    // Image signatures cost an image load and a comparison each; function
+    // signatures cost nothing, so those are always compared.
     bool matching() const { return !(named_ && options_.stopMatchingOnceNamed); }
 
     // The first image test's variant, or where these tests are all function
@@ -272,11 +274,9 @@ class Worker {
         // these are (two mistakes can move every point alike, a transposed
         // matrix and a missing shift, and then both are named).
         for (auto& [name, sig] : signatures_.items()) {
-            if (!matching() && !r.metrics.contains("mistake")) break;
             if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
             if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
             r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
-            named_ = true;
             if (!r.metrics.contains("mistake")) r.metrics["mistake"] = name;
             r.metrics["mistakes"].push_back(name);
         }

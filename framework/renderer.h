@@ -5,7 +5,7 @@
 //
 // Uniforms every lab program may declare (set only where active):
 //   mat4 model2world, world2eye, eye2clip; mat3 normal2world, texMatrix;
-//   vec3 eyeWorld, lightWorld, lightColor; int step; vec2 viewportSize;
+//   vec3 eyeWorld, lightWorld, lightColor; vec2 viewportSize;
 //   per texture NAME: sampler2D NAME, ivec2 NAMEWrap (GL_REPEAT, ... as ints),
 //   ivec2 NAMEFilter (min, mag), vec4 NAMEBorder, float NAMELodBias,
 //   int NAMELevels (mip levels that exist: 1 unless the min filter uses mipmaps);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "context.h"
@@ -76,6 +77,61 @@ TEST(Labs, SolutionsRenderEverySceneAtEveryStepWithoutNaNOrInf) {
         }
     }
     EXPECT_GT(images, 50);
+}
+
+// Each lecture step is a program of its own, holding its step's code only,
+// and the comparison steps still show exactly what the steps they compare
+// show: the side by side is step 1 left and step 5 right, the difference is
+// |step 1 - step 5| amplified (lab 2: |step 4 - step 5|).
+TEST(Labs, EachStepIsItsOwnProgramAndTheComparisonStepsAreMadeOfTheirSteps) {
+    if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
+    auto context = createHeadless();
+    Program::setWarnings(false);
+    auto pixel = [](const OIIO::ImageBuf& image, int x, int y) {
+        float p[4] = {0, 0, 0, 0};
+        image.getpixel(x, y, p, 4);
+        return glm::vec4(p[0], p[1], p[2], p[3]);
+    };
+    struct Case {
+        const char* lab;
+        const char* scene;
+        int left, right, sideBySide, difference;  // 0: the lab has no such step
+    };
+    for (const Case& c : {Case{"01-filters", "plane", 1, 5, 6, 7}, Case{"02-faces", "seam", 4, 5, 0, 6}}) {
+        const Lab& lab = findLab(c.lab);
+        ProgramCache programs(lab.programFiles(shaderDir(lab, true, "")));
+        Scene scene = loadScene(lab.scenePath(c.scene));
+        scene.format = ColorFormat::RGBA32F;
+        SceneRenderer renderer(scene, lab);
+        std::set<GLuint> ids;
+        for (int step = 1; step <= lab.lastStep(); ++step) ids.insert(programs.get(renderer.defines(step)).id());
+        EXPECT_EQ(ids.size(), size_t(lab.lastStep())) << lab.id << ": one program per step";
+        // Only the difference step reads the gain; only the side by side the split.
+        for (int step = 1; step <= lab.lastStep(); ++step) {
+            Program& p = programs.get(renderer.defines(step));
+            EXPECT_EQ(p.uniform("diffGain", false) >= 0, step == c.difference) << lab.id << " step " << step;
+            EXPECT_EQ(p.uniform("split", false) >= 0, step == c.sideBySide) << lab.id << " step " << step;
+        }
+        auto image = [&](int step) { return renderScene(scene, lab, programs, step); };
+        OIIO::ImageBuf left = image(c.left), right = image(c.right), diff = image(c.difference);
+        const float gain = renderer.params().at("diffGain");
+        float worstDiff = 0, worstSide = 0;
+        OIIO::ImageBuf side = c.sideBySide ? image(c.sideBySide) : OIIO::ImageBuf();
+        const float split = c.sideBySide ? renderer.params().at("split") : 0;
+        for (int y = 0; y < scene.height; ++y)
+            for (int x = 0; x < scene.width; ++x) {
+                glm::vec4 a = pixel(left, x, y), b = pixel(right, x, y);
+                if (a == scene.background && b == scene.background) continue;  // no object here: the clear colour
+                glm::vec3 want = glm::min(glm::abs(glm::vec3(a) - glm::vec3(b)) * gain, glm::vec3(1));
+                worstDiff = std::max(worstDiff, glm::length(want - glm::vec3(pixel(diff, x, y))));
+                if (!c.sideBySide) continue;
+                glm::vec4 shown = float(x) + 0.5f < split * float(scene.width) ? a : b;
+                worstSide = std::max(worstSide, glm::length(shown - pixel(side, x, y)));
+            }
+        EXPECT_LE(worstDiff, 1e-4f * gain)
+            << lab.id << ": the difference step is not |step " << c.left << " - step " << c.right << "| amplified";
+        EXPECT_LE(worstSide, 1e-5f) << lab.id << ": the side by side is not step " << c.left << " | step " << c.right;
+    }
 }
 
 TEST(Labs, EveryTaskIsTaggedAndEverySolutionIsFinished) {
