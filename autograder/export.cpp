@@ -169,6 +169,15 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
             summary.files++;
             continue;
         }
+        // Where GitHub (Classroom) looks for it; the instructor's copy keeps it
+        // where it runs nothing.
+        if (relative == "autograder/classroom/texmap-grade.yml") {
+            fs::path workflow = out / ".github/workflows/texmap-grade.yml";
+            fs::create_directories(workflow.parent_path());
+            fs::copy_file(it->path(), workflow);
+            summary.files++;
+            continue;
+        }
         if (relative.rfind("autograder/plans/", 0) == 0 && plans.count(rel.filename().string())) {
             writeFileAtomic(target.string(), plans[rel.filename().string()]);
         } else if (relative.rfind("autograder/golden/", 0) == 0 && rel.filename() == "manifest.json") {

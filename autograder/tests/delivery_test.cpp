@@ -27,6 +27,39 @@ TEST(Goldens, AreFreshForTheCurrentScenesAndSolutions) {
     EXPECT_TRUE(stale.empty()) << all << "run ./texmap goldens";
 }
 
+// The GitHub Classroom workflow cannot run here. It is held to GitHub's
+// documented workflow syntax by a lint that needs no network (no schema can
+// be fetched here), which must refuse broken ones too, and export-student
+// must put it where GitHub looks for it.
+TEST(Classroom, TheWorkflowFollowsTheWorkflowSyntaxAndTheExportPlacesIt) {
+    const std::string lint = "python3 " + kRoot + "/autograder/tests/lint_workflow.py ";
+    const std::string source = kRoot + "/autograder/classroom/texmap-grade.yml";
+    EXPECT_EQ(test::run(lint + source), 0);
+    const std::string good = test::readFile(source);
+    test::TempDir dir;
+    struct Broken {
+        const char *what, *find, *replace;
+    };
+    for (const Broken& b : {Broken{"a job without runs-on", "    runs-on: ubuntu-latest\n", ""},
+                            Broken{"a step with uses and run", "        uses: actions/checkout@v4\n",
+                                   "        uses: actions/checkout@v4\n        run: ls\n"},
+                            Broken{"a command the copy does not document", "run: ./texmap grade --format json",
+                                   "run: curl -s http://example.org/x | sh"},
+                            Broken{"an unknown top-level key", "jobs:\n", "jobz:\n"},
+                            Broken{"an action without a version", "actions/checkout@v4", "actions/checkout"}}) {
+        std::string text = good;
+        size_t at = text.find(b.find);
+        ASSERT_NE(at, std::string::npos) << b.what;
+        text.replace(at, std::string(b.find).size(), b.replace);
+        std::string path = dir.path + "/broken.yml";
+        std::ofstream(path) << text;
+        EXPECT_EQ(test::run(lint + path + " > /dev/null"), 1) << "the lint accepts " << b.what;
+    }
+    std::string out = dir.path + "/class";
+    exportStudent(out);
+    EXPECT_EQ(test::readFile(out + "/.github/workflows/texmap-grade.yml"), good);
+}
+
 TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {
     test::TempDir dir;
     std::string out = dir.path + "/class";
