@@ -137,7 +137,7 @@ class Worker {
             if (plan_.tests[i].kind != "image") continue;
             try {
                 GradedRender g = gradedRender(lab_, plan_.tests[i]);
-                defines = SceneRenderer(g.scene, lab_).defines(g.step);
+                defines = sceneDefines(g.scene, lab_, g.step);
             } catch (const Error&) {
                 // A broken scene is that test's to report; the last step's program stands in.
             }

@@ -61,6 +61,25 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
 
 SceneRenderer::~SceneRenderer() = default;
 
+std::string sceneDefines(const Scene& scene, const Lab& lab, int step) {
+    std::map<std::string, float> params;
+    for (const LabParam& p : lab.params) params[p.name] = p.value;
+    for (const auto& [name, param] : scene.params) params[name] = float(param.value);
+    Specialization s;
+    s.step = step;
+    // Only the textures the renderer would create: those an object or a picture uses.
+    s.sampler = [&scene](const std::string& name) -> const Sampler* {
+        bool used = false;
+        for (const ObjectDesc& o : scene.objects)
+            used |= std::find(o.textures.begin(), o.textures.end(), name) != o.textures.end();
+        for (const PictureDesc& p : scene.pictures) used |= p.texture == name;
+        const TextureDesc* t = used ? scene.texture(name) : nullptr;
+        return t ? &t->sampler : nullptr;
+    };
+    s.params = &params;
+    return lab.definesFor(s);
+}
+
 std::string SceneRenderer::defines(int step) const {
     Specialization s;
     s.step = step;

@@ -68,6 +68,10 @@ class SceneRenderer {
     std::unique_ptr<SamplerObject> canonical_;
 };
 
+// What SceneRenderer::defines(step) gives for this scene before anything
+// changes it, without loading an image or making a GL object.
+std::string sceneDefines(const Scene& scene, const Lab& lab, int step);
+
 // The image a scene renders to, headlessly, top row first: RGBA8, or RGBA32F
 // when the scene asks for a float target. Needs a current context.
 OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "context.h"
 #include "lab.h"
 #include "test_util.h"
@@ -32,6 +34,21 @@ TEST(Renderer, CreatesOnlyWhatTheSceneNeeds) {
     RenderStats s;
     renderScene(loadScene(faces.scenePath("seam")), faces, sphere, 4, &s);
     EXPECT_TRUE(s.depth);
+}
+
+// The grader picks a worker's first program from the scene file alone; it
+// must be the program the renderer then asks for.
+TEST(Renderer, DefinesFromTheSceneFileAreTheRenderersOwn) {
+    auto context = createHeadless();
+    int checked = 0;
+    for (const Lab& lab : allLabs())
+        for (const auto& e : std::filesystem::directory_iterator(lab.folder() + "/scenes")) {
+            Scene scene = loadScene(e.path().string());
+            SceneRenderer renderer(scene, lab);
+            for (int step = 1; step <= lab.lastStep(); ++step, ++checked)
+                EXPECT_EQ(sceneDefines(scene, lab, step), renderer.defines(step)) << e.path() << " step " << step;
+        }
+    EXPECT_GT(checked, 100);
 }
 
 }  // namespace
