@@ -66,8 +66,6 @@ class Worker {
             // No manifest (no goldens yet): every test reports that on its own.
         }
         // Each step is its own program, compiled when a test first needs it.
-        // A file that does not compile fails every program alike, so the
-        // first one these tests need (work they need anyway) stands for all.
         programs_ = std::make_unique<ProgramCache>(lab_.programFiles(shaderDir_));
         try {
             compileFirstProgram(from, to);
@@ -118,32 +116,35 @@ class Worker {
     // signatures cost nothing, so those are always compared.
     bool matching() const { return !(named_ && options_.stopMatchingOnceNamed); }
 
-    // The first image test's variant, or where these tests are all function
-    // tests, the first probe that runs (kept for its test).
+    // Whether the lab's and the student's files compile at all, with an
+    // empty main: a file that does not is every test's failure (the
+    // "compile_error"). A program that does not compile because of how it
+    // calls the student's functions (a changed signature) fails only the
+    // tests that use it. Then the first program these tests need, work they
+    // need anyway: the first image test's variant, or the first probe.
     void compileFirstProgram(size_t from, size_t to) {
-        bool images = false;
-        for (size_t i = from; i < to; ++i) images |= plan_.tests[i].kind == "image";
-        if (!images) {
+        std::vector<ShaderFile> fragment;
+        for (const auto& f : lab_.libraryFiles) fragment.push_back({lab_.folder() + "/" + f, ""});
+        for (const auto& f : lab_.studentFiles) fragment.push_back({shaderDir_ + "/" + f, ""});
+        for (ShaderFile& f : fragment) f.text = readTextFile(f.path);
+        fragment.push_back({"the grader's compile check", "out vec4 c;\nvoid main() { c = vec4(0.0); }\n"});
+        compileProgram({{"the grader's compile check", "void main() { gl_Position = vec4(0.0); }\n"}}, fragment);
+        try {
             for (size_t i = from; i < to; ++i) {
-                const FunctionSuite* suite = findFunctionSuite(lab_.id, plan_.tests[i].name);
+                const TestSpec& t = plan_.tests[i];
+                if (t.kind == "image") {
+                    GradedRender g = gradedRender(lab_, t);
+                    programs_->get(sceneDefines(g.scene, lab_, g.step));
+                    return;
+                }
+                const FunctionSuite* suite = findFunctionSuite(lab_.id, t.name);
                 if (!suite || !findings_.blocking({suite->task}).empty()) continue;
                 probes_[suite->name()] = compileProbe(lab_, *suite, shaderDir_);
                 return;
             }
-            return;  // every function here is still the stub: nothing of the student's runs
+        } catch (const Error&) {
+            // That test compiles it again (or loads its scene) and reports what went wrong.
         }
-        std::string defines = lab_.definesFor(Specialization{lab_.lastStep()});
-        for (size_t i = from; i < to; ++i) {
-            if (plan_.tests[i].kind != "image") continue;
-            try {
-                GradedRender g = gradedRender(lab_, plan_.tests[i]);
-                defines = sceneDefines(g.scene, lab_, g.step);
-            } catch (const Error&) {
-                // A broken scene is that test's to report; the last step's program stands in.
-            }
-            break;
-        }
-        programs_->get(defines);
     }
 
     void loadSignatures() {

@@ -3,12 +3,14 @@
 // the affected tests only, with a message that says why.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "error.h"
 #include "grader.h"
 #include "grader_test_util.h"
+#include "plan.h"
 
 namespace texmap {
 namespace {
@@ -32,22 +34,62 @@ TEST(Robustness, CompileErrorScoresThatLabZeroWithFileAndLineAndOthersStillGrade
     test::plantLab(sub.path, "02-faces", true);
     std::string text = test::readFile(sub.path + "/01-filters/filters.glsl");
     size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(text.find("sizee")), '\n'));
-    GradeResult r = gradeSubmission(sub.path, GradeOptions{});
-    std::vector<const TestResult*> lab1 = ofLab(r, "01-filters");
-    ASSERT_FALSE(lab1.empty());
-    // Once, with the file and line, on the lab's first test; the others point there.
-    EXPECT_NE(lab1[0]->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
-        << lab1[0]->output;
-    for (const TestResult* t : lab1) {
-        EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
-        EXPECT_EQ(t->score, 0);
-        if (t != lab1[0]) {
-            EXPECT_EQ(t->output, "the lab's files do not compile: the compiler's message is under " + lab1[0]->id);
+    // One worker per lab (grade-all), and a lab's image and function tests side by side (texmap grade).
+    for (int atOnce : {1, 2}) {
+        GradeOptions options;
+        options.labsAtOnce = atOnce;
+        GradeResult r = gradeSubmission(sub.path, options);
+        std::vector<const TestResult*> lab1 = ofLab(r, "01-filters");
+        ASSERT_FALSE(lab1.empty());
+        // Once, with the file and line, on the lab's first test; the others point there.
+        EXPECT_NE(lab1[0]->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
+            << lab1[0]->output;
+        for (const TestResult* t : lab1) {
+            EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
+            EXPECT_EQ(t->score, 0);
+            if (t != lab1[0]) {
+                EXPECT_EQ(t->output, "the lab's files do not compile: the compiler's message is under " + lab1[0]->id);
+            }
+            EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos)
+                << "the private copy's path leaked: " << t->output;
         }
-        EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos)
-            << "the private copy's path leaked: " << t->output;
+        for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << t->output;
     }
-    for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << t->output;
+}
+
+// A function whose signature the student changed, consistently in their own
+// file: only the tests that call it fail to compile, whichever way the lab's
+// tests are split among workers.
+TEST(Robustness, AChangedSignatureCostsOnlyTheTestsThatCallIt) {
+    test::TempDir sub;
+    // lookupFace is the lab's first function and step 1's, so its programs are
+    // the first each worker compiles.
+    test::plantLab(sub.path, "02-faces", true, [](std::string& text) {
+        size_t at = text.find("vec4 lookupFace(");
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, 4, "vec3");
+        at = text.find("return texture(t, texCoords);", at);
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, 29, "return texture(t, texCoords).rgb;");
+    });
+    for (int atOnce : {1, 2}) {
+        GradeOptions options;
+        options.labs = {"02-faces"};
+        options.labsAtOnce = atOnce;
+        GradeResult r = gradeSubmission(sub.path, options);
+        TestPlan plan = loadPlan(planPath(TEXMAP_SOURCE_DIR, "02-faces"));
+        ASSERT_EQ(r.tests.size(), plan.tests.size());
+        int failing = 0;
+        for (size_t i = 0; i < r.tests.size(); ++i) {
+            const TestSpec& spec = plan.tests[i];
+            bool calls = spec.task == "L2.1" || std::count(spec.uses.begin(), spec.uses.end(), "L2.1");
+            failing += calls;
+            EXPECT_EQ(r.tests[i].verdict, calls ? Verdict::CompileError : Verdict::Pass)
+                << "labs at once " << atOnce << ": " << r.tests[i].id << ": " << r.tests[i].output;
+        }
+        EXPECT_GE(failing, 2) << "the function test and an image of step 1";
+        EXPECT_LT(failing, int(r.tests.size()) - 2);
+    }
 }
 
 const char* kThreeTests = R"(lab = "01-filters"
