@@ -38,6 +38,7 @@ struct Specialization {
         return nullptr;
     };
     const std::map<std::string, float>* params = nullptr;  // the lab's parameters, as set
+    int pictures = 0;                                      // the scene's [[picture]]s
     float param(const std::string& name) const;
 };
 

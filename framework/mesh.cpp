@@ -99,15 +99,18 @@ MeshData makeDiamond(int sides) {
 }
 
 bool isMeshName(const std::string& n) {
-    return n == "square" || n == "sphere" || n == "cube" || n == "diamond";
+    return n == "square" || n == "sphere" || n == "coarse-sphere" || n == "cube" || n == "diamond";
 }
 
 MeshData makeMesh(const std::string& name) {
     if (name == "square") return makeSquare();
     if (name == "sphere") return makeSphere();
+    // 12 x 6: between vertices its interpolated normals are as short as 0.93,
+    // so a shader that does not renormalize them shows it.
+    if (name == "coarse-sphere") return makeSphere(12, 6);
     if (name == "cube") return makeCube();
     if (name == "diamond") return makeDiamond();
-    throw Error("unknown mesh '" + name + "' (expected square, sphere, cube or diamond)");
+    throw Error("unknown mesh '" + name + "' (expected square, sphere, coarse-sphere, cube or diamond)");
 }
 
 Mesh::Mesh(const MeshData& d)

@@ -29,7 +29,7 @@ MeshData makeCube();
 // A round brilliant: table on top (y up), crown, girdle, pavilion to a
 // culet point. Every facet has its own vertices, so normals are flat.
 MeshData makeDiamond(int sides = 16);
-// By name, for scene files: "square", "sphere", "cube", "diamond".
+// By name, for scene files: "square", "sphere", "coarse-sphere" (12 x 6), "cube", "diamond".
 MeshData makeMesh(const std::string& name);
 bool isMeshName(const std::string& name);
 

@@ -78,6 +78,7 @@ std::string sceneDefines(const Scene& scene, const Lab& lab, int step) {
         return t ? &t->sampler : nullptr;
     };
     s.params = &params;
+    s.pictures = int(scene.pictures.size());
     return lab.definesFor(s);
 }
 
@@ -89,6 +90,7 @@ std::string SceneRenderer::defines(int step) const {
         return it == textures_.end() ? nullptr : &it->second.sampler;
     };
     s.params = &params_;
+    s.pictures = int(scene_.pictures.size());
     return lab_.definesFor(s);
 }
 
@@ -126,10 +128,10 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
     program.setIfActive("eye2clip", eye2clip);
     program.setIfActive("eyeWorld", glm::vec3(glm::inverse(world2eye)[3]));
     program.setIfActive("viewportSize", glm::vec2(width, height));
-    if (scene_.light) {
-        program.setIfActive("lightWorld", scene_.light->position);
-        program.setIfActive("lightColor", scene_.light->color);
-    }
+    // A cached program keeps its uniforms between scenes: without a light,
+    // black, or the last scene's light would still shine.
+    program.setIfActive("lightWorld", scene_.light ? scene_.light->position : glm::vec3(0));
+    program.setIfActive("lightColor", scene_.light ? scene_.light->color : glm::vec3(0));
     for (const auto& [name, value] : params_) program.setIfActive(name.c_str(), value);
     for (const ObjectDesc& object : scene_.objects) {
         program.setIfActive("model2world", object.model2world);

@@ -286,7 +286,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
         ObjectDesc o;
         o.mesh = r.string("mesh", "", true);
         if (!isMeshName(o.mesh))
-            r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (square, sphere, cube or diamond)");
+            r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (square, sphere, coarse-sphere, cube or diamond)");
         o.model2world = readTransform(r);
         glm::vec2 uvScale = r.vec<2>("uv_scale", glm::vec2(1)), uvOffset = r.vec<2>("uv_offset", glm::vec2(0));
         o.texMatrix = glm::mat3(glm::vec3(uvScale.x, 0, 0), glm::vec3(0, uvScale.y, 0), glm::vec3(uvOffset, 1));
@@ -309,6 +309,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
         Reader r(*t, path, "picture.");
         PictureDesc p;
         p.name = r.string("name", "picture");
+        p.pos = {int(t->source().begin.line), int(t->source().begin.column)};
         p.texture = r.string("texture", "", true);
         if (!scene.texture(p.texture))
             r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "'");

@@ -44,6 +44,7 @@ struct PictureDesc {
     std::string name, texture;
     glm::vec3 origin{0}, axisX{1, 0, 0}, axisY{0, -1, 0};
     float width = 1, height = 1;
+    SourcePos pos;  // of its [[picture]] header
     glm::mat4 picture2world() const;
     glm::mat4 world2picture() const;
 };

@@ -138,8 +138,7 @@ TEST(Gradescope, ASimulatedRunWritesResultsThatFollowTheSchema) {
     for (bool solution : {true, false}) {
         test::TempDir ag;
         fs::create_directory_symlink(kRoot, ag.path + "/source");
-        test::plantLab(ag.path + "/submission", "01-filters", solution);
-        test::plantLab(ag.path + "/submission", "02-faces", solution);
+        for (const Lab& lab : allLabs()) test::plantLab(ag.path + "/submission", lab.id, solution);
         std::string command = "AUTOGRADER_ROOT=" + ag.path + " TEXMAP_BIN=" + TEXMAP_BINARY + " bash " + kRoot +
                               "/autograder/gradescope/run_autograder > " + ag.path + "/stdout 2>&1";
         ASSERT_EQ(test::run(command), 0) << test::readFile(ag.path + "/stdout");
@@ -218,10 +217,10 @@ TEST(Mutants, EveryMistakeFailsEveryVariantPassesAndTheFirstHintNamesTheMistake)
     ASSERT_TRUE(std::regex_search(out, m, std::regex("correct variants: (\\d+)/(\\d+)")));
     EXPECT_EQ(m[1], m[2]);
     EXPECT_GE(std::stoi(m[2]), 20);
-    for (const char* lab : {"01-filters", "02-faces"}) {
-        const std::regex accepted(std::string("  ") + lab + " +\\S+ +full marks");
+    for (const Lab& lab : allLabs()) {
+        const std::regex accepted("  " + lab.id + " +\\S+ +full marks");
         long n = std::distance(std::sregex_iterator(out.begin(), out.end(), accepted), std::sregex_iterator());
-        EXPECT_GE(n, 10) << lab;
+        EXPECT_GE(n, 10) << lab.id;
     }
     // For every known mistake the report's first hint is the one naming it.
     ASSERT_TRUE(std::regex_search(out, m, std::regex("first hint names the mistake: (\\d+)/(\\d+)")));

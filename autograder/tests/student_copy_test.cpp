@@ -191,7 +191,7 @@ TEST(StudentCopy, BuildsFromScratchGradesAndRunsEveryCommandItsDocumentsShow) {
     nlohmann::json stubs = nlohmann::json::parse(test::readFile(out + "/stubs.json"));
     EXPECT_EQ(stubs["score"].get<double>(), 0) << "untouched stubs";
     // The solutions, copied in for this test only, earn every point there is.
-    for (const char* lab : {"01-filters", "02-faces"}) test::plantLab(dir.path + "/mine", lab, true);
+    for (const Lab& lab : allLabs()) test::plantLab(dir.path + "/mine", lab.id, true);
     ASSERT_EQ(test::run(env + "./texmap grade --shaders " + dir.path + "/mine --format json > mine.json"), 0);
     nlohmann::json mine = nlohmann::json::parse(test::readFile(out + "/mine.json"));
     double max = 0;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -114,7 +115,12 @@ TEST(LectureCalls, TheHandoutsLineNumbersPointAtTheCallsTheyName) {
     }
     const std::regex call("^\\s+(gl[A-Z][A-Za-z0-9]*)\\("), reference("(lecture_calls\\.cpp|`):([0-9]+)");
     int checked = 0;
-    for (const char* handout : {"01-filters", "02-faces"}) {
+    std::vector<std::string> handouts;
+    for (const auto& e : std::filesystem::directory_iterator(projectRoot() + "/docs/labs"))
+        if (e.path().extension() == ".md") handouts.push_back(e.path().stem().string());
+    std::sort(handouts.begin(), handouts.end());
+    EXPECT_GE(handouts.size(), 2u);
+    for (const std::string& handout : handouts) {
         std::ifstream in(projectRoot() + "/docs/labs/" + handout + ".md");
         int row = 0;
         for (std::string line; std::getline(in, line);) {

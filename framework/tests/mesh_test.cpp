@@ -70,12 +70,26 @@ TEST(Mesh, DiamondFacetsAreFlat) {
     }
 }
 
+// Lab 3 needs a mesh where renormalizing per fragment shows: at a triangle's
+// centre the interpolated normal of the 12 x 6 sphere is visibly short.
+TEST(Mesh, TheCoarseSphereInterpolatesNormalsWellShortOfUnitLength) {
+    MeshData m = makeMesh("coarse-sphere");
+    expectUnitOutwardNormals(m);
+    float shortest = 1;
+    for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+        glm::vec3 n = m.normals[m.indices[i]] + m.normals[m.indices[i + 1]] + m.normals[m.indices[i + 2]];
+        shortest = std::min(shortest, glm::length(n / 3.0f));
+    }
+    EXPECT_LT(shortest, 0.95f);
+    EXPECT_GT(shortest, 0.5f);
+}
+
 TEST(Mesh, CubeHasSixFacesAndUnknownNamesAreRejected) {
     MeshData m = makeCube();
     expectUnitOutwardNormals(m);
     EXPECT_EQ(m.indices.size(), 36u);
     EXPECT_THROW(makeMesh("teapot"), Error);
-    for (const char* name : {"square", "sphere", "cube", "diamond"}) EXPECT_TRUE(isMeshName(name));
+    for (const char* name : {"square", "sphere", "coarse-sphere", "cube", "diamond"}) EXPECT_TRUE(isMeshName(name));
 }
 
 }  // namespace

@@ -38,14 +38,16 @@ bool waitForFile(const std::string& path, int seconds) {
     return false;
 }
 
-TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
+// Opens `lab` on `sceneName` at step 1 and, key by key as a lecturer would,
+// goes through every step, saving a screenshot of each.
+void stepThroughEveryStep(const std::string& labId, const std::string& sceneName) {
     ASSERT_TRUE(test::ensureDisplay());
     ASSERT_EQ(sh("command -v xdotool >/dev/null"), 0) << "xdotool is missing (./texmap packages lists it)";
     test::TempDir dir;
-    const Lab& lab = findLab("01-filters");
+    const Lab& lab = findLab(labId);
     pid_t pid = fork();
     if (pid == 0) {
-        std::vector<const char*> args = {TEXMAP_BINARY, "run", "01-filters",       "--scene",       "plane",
+        std::vector<const char*> args = {TEXMAP_BINARY, "run", labId.c_str(),      "--scene",       sceneName.c_str(),
                                          "--step",      "1",   "--screenshot-dir", dir.path.c_str()};
         if (test::haveSolutions()) args.push_back("--solution");
         args.push_back(nullptr);
@@ -54,21 +56,21 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
     }
     // Wait until the window is mapped (focusing it earlier is an X error),
     // then focus it so XTEST key presses reach it.
-    ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: 01-filters' "
-                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"),
+    ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: " + labId +
+                 "' windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"),
               0);
-    Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
+    Scene scene = loadScene(lab.folder() + "/scenes/" + sceneName + ".toml");
     auto context = createHeadless(Backend::Auto);
     ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
     for (int step = 1; step <= lab.lastStep(); ++step) {
         // Step 1 is where the runner starts; Right moves on, as a lecturer would.
         ASSERT_EQ(sh(step == 1 ? "xdotool key s" : "xdotool key Right s"), 0);
-        std::string shot = dir.path + "/texmap-01-filters-plane-step" + std::to_string(step) + ".png";
+        std::string shot = dir.path + "/texmap-" + labId + "-" + sceneName + "-step" + std::to_string(step) + ".png";
         ASSERT_TRUE(waitForFile(shot, 10)) << shot;
         OIIO::ImageBuf windowed = loadImage(shot);
         OIIO::ImageBuf headless = renderScene(scene, lab, programs, step);
         auto cmp = OIIO::ImageBufAlgo::compare(windowed, headless, 0.0f, 0.0f);
-        EXPECT_EQ(cmp.nfail, 0u) << "step " << step << ": max error " << cmp.maxerror;
+        EXPECT_EQ(cmp.nfail, 0u) << labId << " step " << step << ": max error " << cmp.maxerror;
     }
     sh("xdotool key Escape");
     int status = 0;
@@ -79,6 +81,16 @@ TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
         ADD_FAILURE() << "the runner did not quit on Escape";
     }
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+TEST(Runner, StepsByKeyPressAndEachScreenshotEqualsTheHeadlessRender) {
+    stepThroughEveryStep("01-filters", "plane");
+}
+
+// Lab 3 sets uniforms of its own (the eye and light in model space, each
+// picture as hung): the window must set them exactly as the headless path.
+TEST(Runner, TheMirrorLabsStepsInTheWindowEqualTheHeadlessRenders) {
+    stepThroughEveryStep("03-mirror", "mirror");
 }
 
 // Starts `texmap run` with these arguments; the window is focused when it returns.

@@ -1,0 +1,198 @@
+#include "mirror_reference.h"
+
+#include <cmath>
+
+#include "error.h"
+#include "framebuffer.h"
+#include "procedural.h"
+#include "renderer.h"
+
+namespace texmap {
+namespace {
+
+using glm::dmat4;
+using glm::dvec2;
+using glm::dvec3;
+using glm::dvec4;
+
+// A picture's texels as uploaded (RGBA8, row 0 at t = 0), read with
+// LINEAR and CLAMP_TO_EDGE at level 0 as GL 4.6 section 8.14.2 states.
+struct Texels {
+    int width = 0, height = 0;
+    std::vector<dvec4> texel;
+    dvec4 at(long i, long j) const {
+        i = std::clamp(i, 0L, long(width) - 1), j = std::clamp(j, 0L, long(height) - 1);
+        return texel[size_t(j * width + i)];
+    }
+    dvec4 bilinear(dvec2 xy) const {
+        double u = xy.x * width - 0.5, v = xy.y * height - 0.5;
+        long i = long(std::floor(u)), j = long(std::floor(v));
+        double a = u - double(i), b = v - double(j);
+        return (1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) +
+               a * b * at(i + 1, j + 1);
+    }
+};
+
+Texels texelsOf(const Scene& scene, const std::string& name) {
+    const TextureDesc& d = *scene.texture(name);
+    if (d.procedural == "texelcode" || d.rows != ImageRows::AsStored || d.sampler.minFilter != GL_LINEAR ||
+        d.sampler.magFilter != GL_LINEAR || d.sampler.wrapS != GL_CLAMP_TO_EDGE || d.sampler.wrapT != GL_CLAMP_TO_EDGE)
+        throw Error(where(scene.path, d.pos.line) +
+                    "the reference reads pictures as LINEAR, CLAMP_TO_EDGE, flip = false");
+    OIIO::ImageBuf image = d.procedural == "uvgrid"    ? makeUvGrid(d.width, d.height, d.cells)
+                           : d.procedural == "checker" ? makeCheckerboard(d.width, d.height, d.cells)
+                                                       : loadImage(d.file);
+    const OIIO::ImageSpec& spec = image.spec();
+    Texels t;
+    t.width = spec.width, t.height = spec.height;
+    std::vector<float> px(size_t(spec.nchannels));
+    for (int j = 0; j < spec.height; ++j)
+        for (int i = 0; i < spec.width; ++i) {
+            image.getpixel(i, j, px.data(), spec.nchannels);
+            auto unorm8 = [](float f) { return std::round(std::clamp(double(f), 0.0, 1.0) * 255) / 255; };
+            dvec4 c(0, 0, 0, 1);
+            for (int k = 0; k < 4; ++k)
+                if (k < spec.nchannels) c[k] = unorm8(px[size_t(k)]);
+            if (spec.nchannels < 3) c.g = c.b = c.r;  // grey, as the upload copies it
+            t.texel.push_back(c);
+        }
+    return t;
+}
+
+// The picture in double: T R S from the scene's values, inverted exactly.
+struct Picture {
+    dmat4 model2picture;
+    Texels texels;
+};
+
+// One ray against one picture: s (or -1) and xy, and whether the hit lies
+// so close to the border, or the ray so close to the plane, that float
+// rounding may decide it either way.
+struct Hit {
+    double s = -1;
+    dvec2 xy{0};
+    bool doubtful = false;
+};
+
+Hit intersect(const Picture& pic, dvec3 p, dvec3 r) {
+    Hit h;
+    dvec3 pp(pic.model2picture * dvec4(p, 1)), rp(pic.model2picture * dvec4(r, 0));
+    if (rp.z == 0) return h;
+    double s = -pp.z / rp.z;
+    dvec2 xy = dvec2(pp) + s * dvec2(rp);
+    // What float rounding can move the hit by, in picture units: a few ULPs
+    // of the terms that make it (large for a tiny picture or a grazing ray).
+    const double e = 1e-6 * (std::max(std::fabs(pp.x), std::fabs(pp.y)) +
+                             std::fabs(s) * std::max(std::fabs(rp.x), std::fabs(rp.y)) + 1);
+    auto nearEdge = [e](double x) { return std::fabs(x) < e || std::fabs(x - 1) < e; };
+    if ((nearEdge(xy.x) && xy.y > -e && xy.y < 1 + e) || (nearEdge(xy.y) && xy.x > -e && xy.x < 1 + e))
+        h.doubtful = true;
+    if (std::fabs(s) < 1e-5) h.doubtful = true;  // the surface point on the picture's plane
+    if (s >= 0 && xy.x >= 0 && xy.x <= 1 && xy.y >= 0 && xy.y <= 1) h.s = s, h.xy = xy;
+    return h;
+}
+
+dvec3 unit(dvec3 v) {
+    return v == dvec3(0) ? v : glm::normalize(v);
+}
+
+const dvec4 kBackground(0.2, 0.22, 0.28, 1.0);  // common.glsl's MIRROR_BACKGROUND
+const double kSurfaceGrey = 0.08;               // common.glsl's SURFACE_GREY
+
+}  // namespace
+
+ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step) {
+    if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
+    SceneRenderer renderer(scene, lab);
+    const int w = scene.width, h = scene.height;
+    auto render = [&](const std::string& extra, ColorFormat format) {
+        Framebuffer target(w, h, format, scene.depth);
+        target.bind();
+        renderer.draw(programs.get(renderer.defines(step) + extra), step, scene.camera, w, h);
+        return target.read();
+    };
+    OIIO::ImageBuf position = render("#define GBUFFER_POSITION 1\n", ColorFormat::RGBA32F);
+    OIIO::ImageBuf normal = render("#define GBUFFER_NORMAL 1\n", ColorFormat::RGBA32F);
+    OIIO::ImageBuf shown = render("", ColorFormat::RGBA8);
+    OIIO::ImageBuf shownFloat = render("", ColorFormat::RGBA32F);
+
+    // The scene in double, as lab.cpp sets it up in float.
+    const ObjectDesc& object = scene.objects[0];
+    dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
+    dmat4 world2eye(scene.hasCamera ? scene.camera.world2eye() : glm::mat4(1));
+    dvec3 eye(world2model * glm::inverse(world2eye)[3]);
+    dvec3 light(0), lightColor(0);
+    if (scene.light)
+        light = dvec3(world2model * dvec4(dvec3(scene.light->position), 1)), lightColor = scene.light->color;
+    double shininess = 200;
+    for (const LabParam& p : lab.params)
+        if (p.name == "shininess") shininess = p.value;
+    if (scene.params.count("shininess")) shininess = scene.params.at("shininess").value;
+    std::vector<Picture> pictures;
+    for (const PictureDesc& d : scene.pictures) {
+        dvec3 x(d.axisX), y(d.axisY);
+        dmat4 picture2world(dvec4(x * double(d.width), 0), dvec4(y * double(d.height), 0), dvec4(glm::cross(x, y), 0),
+                            dvec4(dvec3(d.origin), 1));
+        pictures.push_back({glm::inverse(picture2world) * model2world, texelsOf(scene, d.texture)});
+    }
+
+    ShadingCheck check;
+    float pv[4], nv[4], got[4], gotFloat[4];
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            position.getpixel(i, j, pv, 4);
+            if (pv[3] != 2.0f) continue;  // the background
+            normal.getpixel(i, j, nv, 4);
+            shown.getpixel(i, j, got, 4);
+            shownFloat.getpixel(i, j, gotFloat, 4);
+            for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
+            dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2]));
+            dvec3 v = unit(eye - p);
+            dvec3 highlight(0);
+            if (step == 2 || step == 6) {
+                dvec3 l = unit(light - p);
+                double nl = glm::dot(n, l);
+                if (nl > 0) highlight = lightColor * std::pow(std::max(glm::dot(2 * nl * n - l, v), 0.0), shininess);
+            }
+            dvec3 r = 2 * glm::dot(n, v) * n - v;
+            dvec4 want(0, 0, 0, 1);
+            bool doubtful = false;
+            if (step == 1) want = dvec4(0.5 + 0.5 * n, 1);
+            if (step == 2) want = dvec4(kSurfaceGrey + highlight, 1);
+            if (step == 3) want = dvec4(0.5 + 0.5 * r, 1);
+            if (step >= 4 && step <= 6) {
+                Hit hit = pictures.empty() ? Hit{} : intersect(pictures[0], p, r);
+                doubtful = hit.doubtful;
+                if (hit.s < 0)
+                    want = kBackground;
+                else
+                    want = step == 4 ? dvec4(hit.xy, 0, 1) : pictures[0].texels.bilinear(hit.xy);
+                if (step == 6) want += dvec4(highlight, 0);
+            }
+            if (step == 7) {
+                want = kBackground;
+                double best = -1;
+                for (const Picture& pic : pictures) {
+                    Hit hit = intersect(pic, p, r);
+                    doubtful |= hit.doubtful || (hit.s >= 0 && best >= 0 && std::fabs(hit.s - best) < 1e-5 * best);
+                    if (hit.s >= 0 && (best < 0 || hit.s < best)) best = hit.s, want = pic.texels.bilinear(hit.xy);
+                }
+            }
+            if (doubtful) {
+                check.masked++;
+                continue;
+            }
+            check.pixels++;
+            int worst = 0;
+            for (int k = 0; k < 4; ++k) {
+                long ref = std::lround(std::clamp(want[k], 0.0, 1.0) * 255);
+                long gpu = std::lround(double(got[k]) * 255);
+                worst = std::max(worst, int(std::labs(ref - gpu)));
+            }
+            check.worstSteps = std::max(check.worstSteps, worst);
+            check.overOne += worst > 1;
+        }
+    return check;
+}
+
+}  // namespace texmap

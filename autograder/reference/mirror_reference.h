@@ -1,0 +1,24 @@
+// mirror_reference.h: lab 3's images recomputed on the CPU in double
+// precision. The rasterizer's own surface points and normals are read back
+// from float targets, so a triangle's edges are where the GPU put them and
+// only the shading is compared: the lecture's formulas, and GL's LINEAR
+// lookup of the picture at level 0. The answers: never exported.
+#pragma once
+#include "lab.h"
+
+namespace texmap {
+
+struct ShadingCheck {
+    long pixels = 0;     // covered by the object and compared
+    long masked = 0;     // left out: a hit within float error of a picture's border
+    long nonFinite = 0;  // NaN or infinite channels in the GPU's float render
+    int worstSteps = 0;  // largest difference in 8-bit steps over the compared pixels
+    long overOne = 0;    // compared pixels more than one step off
+};
+
+// Renders `scene` at `step` with `programs` (the solution's) and compares
+// every covered pixel with the reference. Throws Error for a scene the
+// reference does not handle (more than one object).
+ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step);
+
+}  // namespace texmap

@@ -1,0 +1,77 @@
+// Lab 3: the mirror. Students hang a picture in the world (picture2world,
+// its inverse, model2picture), then make a sphere reflect it: the normal,
+// the highlight, the reflected eye ray, where it meets the picture, the
+// lookup, and several pictures where the nearest hit wins.
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "error.h"
+#include "lab.h"
+
+namespace texmap {
+namespace {
+
+const int kMostPictures = 6;  // lab.frag's picture0 .. picture5
+
+// The eye and the light in the object's model space, and each picture as
+// hung; picture k's texture must be the one named "picturek", which is the
+// sampler lab.frag reads it through.
+void setUniforms(Program& program, const DrawState& d) {
+    glm::mat4 world2model = glm::inverse(d.object.model2world);
+    glm::vec3 eyeWorld(glm::inverse(d.world2eye)[3]);
+    program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
+    glm::vec3 light = d.scene.light ? d.scene.light->position : glm::vec3(0);
+    program.setIfActive("lightModel", glm::vec3(world2model * glm::vec4(light, 1)));
+    if (int(d.scene.pictures.size()) > kMostPictures)
+        throw Error(
+            where(d.scene.path, d.scene.pictures[kMostPictures].pos.line, d.scene.pictures[kMostPictures].pos.column) +
+            "lab 3 hangs at most " + std::to_string(kMostPictures) + " pictures");
+    for (size_t k = 0; k < d.scene.pictures.size(); ++k) {
+        const PictureDesc& p = d.scene.pictures[k];
+        std::string texture = "picture" + std::to_string(k);
+        if (p.texture != texture)
+            throw Error(where(d.scene.path, p.pos.line, p.pos.column) + "picture " + std::to_string(k + 1) +
+                        " shows texture '" + p.texture + "'; lab 3 reads picture " + std::to_string(k + 1) +
+                        " through the sampler '" + texture + "', so its [[texture]] must have that name");
+        std::string at = "[" + std::to_string(k) + "]";
+        program.setIfActive(("pictureOrigin" + at).c_str(), p.origin);
+        program.setIfActive(("pictureAxisX" + at).c_str(), p.axisX);
+        program.setIfActive(("pictureAxisY" + at).c_str(), p.axisY);
+        program.setIfActive(("pictureSize" + at).c_str(), glm::vec2(p.width, p.height));
+    }
+}
+
+Lab makeLab() {
+    Lab lab;
+    lab.id = "03-mirror";
+    lab.title = "Mirror";
+    lab.firstScene = "mirror";
+    lab.libraryFiles = {"common.glsl"};
+    lab.studentFiles = {"mirror.glsl"};
+    const std::vector<std::string> pictures = {"picture0", "picture1", "picture2", "picture3", "picture4", "picture5"};
+    lab.steps = {
+        {"The unit normal as a colour: surfaceNormal", "smooth shading needs the normal renormalized", {}},
+        {"The highlight alone: specular", "a large exponent makes a small, sharp highlight", {}},
+        {"The reflected eye direction as a colour: reflectEye",
+         "r turns twice as fast as the normal towards the silhouette",
+         {}},
+        {"Where r meets the picture: (x, y) as red and green", "the picture, seen in the mirror, as coordinates", {}},
+        {"The mirror: pictureColor where r meets the picture",
+         "upright, shrunk and mirrored left to right: a convex mirror",
+         {"picture0"}},
+        {"The mirror with the highlight", "the light's reflection on top of the picture's", {"picture0"}},
+        {"Several pictures: the nearest hit wins", "s compares hits on different pictures", pictures},
+    };
+    lab.params = {
+        {"shininess", 1, 1000, 200, "the highlight's exponent (the lecture's large alpha)"},
+    };
+    lab.setUniforms = setUniforms;
+    lab.defines = [](const Specialization& s) {
+        return "#define PICTURES " + std::to_string(std::min(s.pictures, kMostPictures)) + "\n";
+    };
+    return lab;
+}
+
+const bool registered = registerLab(makeLab());
+
+}  // namespace
+}  // namespace texmap

@@ -1,0 +1,132 @@
+// Lab 3: the mirror. Your file: everything you write for this lab is in
+// here. Read docs/labs/03-mirror.md first; each task below names its section.
+//
+// Conventions for every function:
+//   model space  p, n and v are in the object's model space, as in the
+//           lecture; the pictures are hung in world space
+//   picture space  the picture is the unit square (0,0,0)..(1,1,0): x to
+//           the right, y downwards (as image rows go), z = x cross y
+//   directions  unit length unless a contract says otherwise
+// Helper you may use (common.glsl): the colour MIRROR_BACKGROUND.
+
+// L3.1 Handout section 2, "Hanging the picture".
+// picture2world = T R S for a picture whose upper-left corner is at o, with
+// unit axes ux (right) and uy (down) and size w by h, all in world space:
+// S scales x by w and y by h, R has the columns ux, uy and uz = ux x uy, and
+// T moves the origin to o. GLSL matrices are built column by column.
+mat4 picture2world(vec3 o, vec3 ux, vec3 uy, float w, float h) {
+    vec3 uz = cross(ux, uy);
+    mat4 T = mat4(1.0);
+    T[3] = vec4(o, 1.0);  // column 3: the translation
+    mat4 R = mat4(vec4(ux, 0.0), vec4(uy, 0.0), vec4(uz, 0.0), vec4(0.0, 0.0, 0.0, 1.0));
+    mat4 S = mat4(1.0);
+    S[0][0] = w;
+    S[1][1] = h;
+    return T * R * S;
+}
+
+// L3.2 Handout section 2, "Hanging the picture".
+// world2picture, the inverse of picture2world for the same o, ux, uy, w and
+// h. Work it out from the parts: the inverse of T R S is S^-1 R^-1 T^-1, and
+// a rotation's inverse is its transpose. w and h range from 1e-4 to 1e4.
+mat4 world2picture(vec3 o, vec3 ux, vec3 uy, float w, float h) {
+    // No inverse(): these parts invert exactly, and a general inverse of a
+    // picture 1e4 wide and 1e-4 high loses digits to the mixed magnitudes.
+    vec3 uz = cross(ux, uy);
+    mat4 invS = mat4(1.0);
+    invS[0][0] = 1.0 / w;
+    invS[1][1] = 1.0 / h;
+    mat4 invR = transpose(mat4(vec4(ux, 0.0), vec4(uy, 0.0), vec4(uz, 0.0), vec4(0.0, 0.0, 0.0, 1.0)));
+    mat4 invT = mat4(1.0);
+    invT[3] = vec4(-o, 1.0);
+    return invS * invR * invT;
+}
+
+// L3.3 Handout section 2, "Hanging the picture".
+// model2picture, from the object's model space to picture space:
+//   model2picture = world2picture * model2world
+// The product's order matters: the matrix on the right is applied first.
+mat4 model2picture(mat4 world2picture, mat4 model2world) {
+    return world2picture * model2world;
+}
+
+// L3.4 Handout section 3, "The surface".
+// The unit normal from the interpolated normal n, which between vertices is
+// shorter than 1 (as short as 0.93 on the coarse sphere). n = 0 (never on
+// a mesh of ours): return vec3(0.0).
+vec3 surfaceNormal(vec3 n) {
+    // normalize(0) divides by zero: answered before it.
+    return n == vec3(0.0) ? vec3(0.0) : normalize(n);
+}
+
+// L3.5 Handout section 3, "The surface".
+// The unit vector from the point p towards the point q: the eye direction v
+// when q is the eye, the light direction l when q is the light. p = q: return
+// vec3(0.0).
+vec3 unitTowards(vec3 p, vec3 q) {
+    vec3 d = q - p;
+    return d == vec3(0.0) ? vec3(0.0) : normalize(d);
+}
+
+// L3.6 Handout section 4, "The highlight".
+// The lecture's ordinary specular term dot(r_l, v)^alpha, with r_l = 2 dot(n, l) n - l
+// the light direction reflected about n; n, l and v unit, alpha >= 1. It is
+// 0 where dot(r_l, v) < 0 (pow of a negative number is undefined in GLSL) and
+// where dot(n, l) <= 0 (the light is behind the surface).
+float specular(vec3 n, vec3 l, vec3 v, float alpha) {
+    float nl = dot(n, l);
+    if (nl <= 0.0) return 0.0;  // lit from behind: no highlight on this side
+    vec3 rl = 2.0 * nl * n - l;
+    return pow(max(dot(rl, v), 0.0), alpha);
+}
+
+// L3.7 Handout section 5, "Reflecting the eye".
+// The eye direction v reflected about the normal n:
+//   r = 2 dot(n, v) n - v
+// n and v unit, v pointing from the surface towards the eye. Write the
+// formula out: the built-in reflect() does not earn the points here.
+vec3 reflectEye(vec3 n, vec3 v) {
+    return 2.0 * dot(n, v) * n - v;
+}
+
+// L3.8 Handout section 6, "Hitting the picture".
+// Where the ray p + s r (model space; r need not be unit) meets the picture
+// of model2picture. Transform p as a point (w = 1) and r as a direction
+// (w = 0) into p' and r', then s = -p'_z / r'_z puts p' + s r' in the
+// picture's plane z = 0. Return s and set xy to the x and y of p' + s r'
+// when s >= 0 and both lie in [0, 1], its edges included. Otherwise return
+// -1.0: r'_z = 0 (the ray is parallel to the plane), s < 0 (the picture is
+// behind), or x or y outside [0, 1]. A tiny r'_z gives a huge s or an
+// infinity: treat that like any other miss, never return NaN.
+float intersectPicture(vec3 p, vec3 r, mat4 model2picture, out vec2 xy) {
+    xy = vec2(0.0);
+    vec3 pp = (model2picture * vec4(p, 1.0)).xyz;  // a point: w = 1 brings the translation
+    vec3 rp = (model2picture * vec4(r, 0.0)).xyz;  // a direction: w = 0, no translation
+    if (rp.z == 0.0) return -1.0;                  // parallel to the plane
+    float s = -pp.z / rp.z;
+    if (!(s >= 0.0)) return -1.0;  // behind the ray's start (written so NaN is a miss too)
+    vec2 hit = pp.xy + s * rp.xy;
+    // An infinite s makes hit infinite or NaN: both fail these tests, so
+    // they are asked as "inside?" rather than "outside?".
+    if (!(all(greaterThanEqual(hit, vec2(0.0))) && all(lessThanEqual(hit, vec2(1.0))))) return -1.0;
+    xy = hit;
+    return s;
+}
+
+// L3.9 Handout section 7, "Looking the picture up".
+// The colour of picture at picture coordinates xy, each in [0, 1]: (0, 0) is
+// its upper-left corner, which is the image file's first row (the scenes
+// load pictures with flip = false). Read level 0 with the texture's own
+// filter: it is called only where a ray hits, so no screen derivatives.
+vec4 pictureColor(sampler2D picture, vec2 xy) {
+    return textureLod(picture, xy, 0.0);
+}
+
+// L3.10 Handout section 8, "Several pictures".
+// Whether a hit at s should replace the best hit so far, at best: true when
+// s is a hit (s >= 0) and there is no best yet (best < 0) or s is smaller.
+// s is comparable between pictures because every picture's s is the same
+// parameter of the same model-space ray. A tie keeps the best (false).
+bool nearer(float s, float best) {
+    return s >= 0.0 && (best < 0.0 || s < best);
+}
