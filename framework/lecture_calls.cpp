@@ -112,14 +112,14 @@ void setAnisotropy(float anisotropy) {
 // Beyond 1.1, a sampler object on the unit: 0 leaves the texture's own
 // filters and wraps (above) in force; another overrides them. The steps where
 // your GLSL does the filtering bind one that reads single texels.
-void bindToUnit(GLuint unit, GLuint texture, GLuint sampler, GLint location, const char* uniform) {
+void bindToUnit(GLuint unit, GLuint texture, GLuint sampler, GLint location, const char* uniform, GLenum target) {
     glActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, texture);
+    glBindTexture(target, texture);
     glBindSampler(unit, sampler);
     glUniform1i(location, GLint(unit));
     if (recording) {
         note("glActiveTexture(GL_TEXTURE%u)", unit);
-        note("glBindTexture(GL_TEXTURE_2D, %u)", texture);
+        note("glBindTexture(%s, %u)", glEnumName(target), texture);
         note(sampler ? "glBindSampler(%u, %u)  // overrides the texture's filters and wraps"
                      : "glBindSampler(%u, %u)  // none: the texture's own filters and wraps",
              unit, sampler);
@@ -165,6 +165,8 @@ const char* glEnumName(GLenum value) {
         NAME(GL_RGBA32F)
         NAME(GL_UNSIGNED_BYTE)
         NAME(GL_FLOAT)
+        NAME(GL_TEXTURE_2D)
+        NAME(GL_TEXTURE_CUBE_MAP)
 #undef NAME
         // clang-format on
     }

@@ -46,8 +46,9 @@ void setLodBias(float bias);
 void setAnisotropy(float anisotropy);  // only where the driver has the extension
 // Texture unit `unit` holds `texture` with sampler object `sampler` (0:
 // none), and the shader's sampler uniform `name` (at `location`) reads from
-// that unit.
-void bindToUnit(GLuint unit, GLuint texture, GLuint sampler, GLint location, const char* name);
+// that unit. `target`: GL_TEXTURE_2D, or GL_TEXTURE_CUBE_MAP for lab 3's cube map.
+void bindToUnit(GLuint unit, GLuint texture, GLuint sampler, GLint location, const char* name,
+                GLenum target = GL_TEXTURE_2D);
 // Vertex attribute `location` (`name` in lab.vert) reads `components`
 // floats per vertex from `buffer`: the texture coordinates among them.
 void vertexAttribute(GLuint location, const char* name, GLuint buffer, int components);

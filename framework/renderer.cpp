@@ -24,9 +24,19 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
     auto useTexture = [&](const std::string& name) {
         if (textures_.count(name)) return;
         const TextureDesc& d = *scene.texture(name);
-        Texture t = d.procedural == "texelcode"
-                        ? createTexture(makeTexelCodeLevels(d.width, d.height), d.rows, d.sampler)
-                        : createTexture(loadTextureImage(scene, d), d.rows, d.sampler);
+        Texture t;
+        if (!d.cube.empty()) {
+            std::vector<OIIO::ImageBuf> faces;
+            for (const std::string& face : d.cube) faces.push_back(loadTextureImage(scene, *scene.texture(face)));
+            try {
+                t = createCubeMap(faces, d.sampler);
+            } catch (const Error& e) {
+                throw Error(where(scene.path, d.pos.line, d.pos.column) + "texture '" + d.name + "': " + e.what());
+            }
+        } else {
+            t = d.procedural == "texelcode" ? createTexture(makeTexelCodeLevels(d.width, d.height), d.rows, d.sampler)
+                                            : createTexture(loadTextureImage(scene, d), d.rows, d.sampler);
+        }
         stats_.textures++;
         if (t.levels() > 1) stats_.mipChains++;
         textures_.emplace(name, TextureSlot{std::move(t), d.sampler});
@@ -100,7 +110,7 @@ void SceneRenderer::draw(ProgramCache& programs, int step, const Camera& camera,
 
 void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) {
     auto it = textures_.find(name);
-    if (it == textures_.end()) return;
+    if (it == textures_.end() || it->second.texture.target() != GL_TEXTURE_2D) return;  // a cube map keeps its own
     it->second.sampler = sampler;
     applySampler(it->second.texture, sampler);  // may build the mip chain now
     stats_.mipChains = 0;
@@ -144,7 +154,8 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
             const std::string& name = names[unit];
             TextureSlot& slot = textures_.at(name);
             const GLuint sampler = lab_.samplesWithHardware(step, name) ? 0 : canonical_->id();
-            bindToUnit(GLuint(unit), slot.texture.id(), sampler, program.uniform(name.c_str(), false), name.c_str());
+            bindToUnit(GLuint(unit), slot.texture.id(), sampler, program.uniform(name.c_str(), false), name.c_str(),
+                       slot.texture.target());
             const Sampler& s = slot.sampler;
             program.setIfActive((name + "Wrap").c_str(), glm::ivec2(int(s.wrapS), int(s.wrapT)));
             program.setIfActive((name + "Filter").c_str(), glm::ivec2(int(s.minFilter), int(s.magFilter)));

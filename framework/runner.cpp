@@ -21,6 +21,7 @@
 #include "lab.h"
 #include "panel_text.h"
 #include "renderer.h"
+#include "scene_panel.h"
 #include "window.h"
 
 namespace texmap {
@@ -72,6 +73,7 @@ struct Runner {
     // opening it sets the scene up again, recorded.
     bool callsOpen = false, recordSetup = false;
     CallsPanel calls;
+    ScenePanel scenePanel;  // pictures, light and meshes, edited in place
     // Frames until the S key's screenshot: two, so that a panel ImGui is
     // still measuring (it hides an auto-sized window for a frame) is in it.
     int screenshotIn = 0;
@@ -124,7 +126,23 @@ struct Runner {
         step = lab.stepFor(*scene, std::clamp(wantedStep, 0, lab.lastStep()));
         goldenShown.clear();
         large.reset(), largeReference.reset();  // another scene: its own size, format and depth
+        scenePanel.reset(*scene);
         recordSetup = callsOpen;
+    }
+
+    // After the scene panel changed a mesh: the renderer made again for the
+    // scene as edited (the menus' samplers and the sliders kept), and the
+    // images again, since the depth buffer may have come or gone.
+    void remakeRenderer() {
+        std::map<std::string, Sampler> chosen;
+        for (const TextureDesc& t : scene->textures) chosen[t.name] = renderer->sampler(t.name);
+        const auto params = renderer->params();
+        renderer = std::make_unique<SceneRenderer>(*scene, lab);
+        renderer->params() = params;
+        for (const auto& [name, s] : chosen) renderer->setSampler(name, s);
+        image = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
+        referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
+        large.reset(), largeReference.reset();
     }
 
     // The scene's textures and meshes made again, and drawn once, with the
@@ -302,7 +320,9 @@ struct Runner {
         }
         for (const LabParam& p : lab.params)
             ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
-        for (const TextureDesc& t : scene->textures) drawSamplerMenu(t.name);
+        for (const TextureDesc& t : scene->textures)
+            if (t.cube.empty()) drawSamplerMenu(t.name);  // a cube map keeps its own (SceneRenderer::setSampler)
+        if (scenePanel.draw(*scene)) remakeRenderer();
         ImGui::Separator();
         const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
         ImGui::TextWrapped("C: show %s   D: difference   G: GL calls", against);

@@ -244,8 +244,17 @@ Scene parseScene(const std::string& text, const std::string& path) {
         d.name = r.string("name", "", true);
         std::string file = r.string("file", "");
         d.procedural = r.string("procedural", "");
-        if (file.empty() == d.procedural.empty())
-            r.failHere("texture '" + d.name + "' needs exactly one of 'file' or 'procedural'");
+        if (const toml::node* n = r.node("cube")) {
+            const toml::array* a = n->as_array();
+            if (!a || a->size() != 6) r.fail(*n, "texture.cube must name six [[texture]]s: +x, -x, +y, -y, +z, -z");
+            for (const toml::node& e : *a) {
+                std::optional<std::string> face = e.value<std::string>();
+                if (!face) r.fail(e, "texture.cube must hold texture names");
+                d.cube.push_back(*face);
+            }
+        }
+        if (int(!file.empty()) + int(!d.procedural.empty()) + int(!d.cube.empty()) != 1)
+            r.failHere("texture '" + d.name + "' needs exactly one of 'file', 'procedural' or 'cube'");
         if (!file.empty()) d.file = (folder / file).lexically_normal().string();
         if (!d.procedural.empty() && d.procedural != "checker" && d.procedural != "uvgrid" &&
             d.procedural != "texelcode")
@@ -281,6 +290,13 @@ Scene parseScene(const std::string& text, const std::string& path) {
         r.finish();
         scene.textures.push_back(d);
     }
+    for (const TextureDesc& d : scene.textures)
+        for (const std::string& face : d.cube) {
+            const TextureDesc* f = scene.texture(face);
+            if (!f || !f->cube.empty() || f->procedural == "texelcode" || f->rows != ImageRows::AsStored)
+                throw Error(where(path, d.pos.line, d.pos.column) + "texture '" + d.name + "': cube face '" + face +
+                            "' must be a [[texture]] with a file, or a checker or uvgrid, with flip = false");
+        }
     for (const toml::table* t : tables(top, "object")) {
         Reader r(*t, path, "object.");
         ObjectDesc o;

@@ -25,6 +25,7 @@ struct TextureDesc {
     std::string name;                        // the sampler uniform it binds to
     std::string file;                        // resolved against the scene's folder; empty for procedural
     std::string procedural;                  // "checker", "uvgrid", "texelcode" or empty
+    std::vector<std::string> cube;           // a cube map: six [[texture]] names, +x -x +y -y +z -z
     int width = 64, height = 64, cells = 8;  // procedural size and checker cells
     ImageRows rows = ImageRows::AsStored;
     Sampler sampler;

@@ -33,7 +33,7 @@ Texture& Texture::operator=(Texture&& o) noexcept {
     if (this != &o) {
         if (id_) glDeleteTextures(1, &id_);
         id_ = std::exchange(o.id_, 0);
-        width_ = o.width_, height_ = o.height_, levels_ = o.levels_, isFloat_ = o.isFloat_;
+        width_ = o.width_, height_ = o.height_, levels_ = o.levels_, isFloat_ = o.isFloat_, target_ = o.target_;
     }
     return *this;
 }
@@ -69,6 +69,39 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
     // min filter, the renderer's canonical sampler object's included.
     setMaxLevel(int(levels.size()) - 1);
     applySampler(texture, sampler);
+    TEXMAP_GL_CHECK();
+    return texture;
+}
+
+// The cube map's own calls, here rather than in lecture_calls.cpp: the
+// lecture's section 1.1 has no cube maps; lab 3 shows what one is.
+Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& sampler) {
+    if (faces.size() != 6) throw Error("a cube map needs six faces");
+    const int size = faces[0].spec().width;
+    for (const OIIO::ImageBuf& f : faces)
+        if (f.spec().width != size || f.spec().height != size)
+            throw Error("a cube map's six faces must be square and of one size");
+    Texture texture;
+    texture.target_ = GL_TEXTURE_CUBE_MAP, texture.width_ = texture.height_ = size, texture.levels_ = 1;
+    glGenTextures(1, &texture.id_);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (GLenum face = 0; face < 6; ++face) {
+        OIIO::ImageBuf rgba = toRGBA(faces[face]);
+        std::vector<unsigned char> pixels(size_t(size) * size * 4);
+        rgba.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, pixels.data());
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     pixels.data());
+    }
+    if (usesMipmaps(sampler.minFilter)) {
+        texture.levels_ = 1 + int(std::floor(std::log2(size)));
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    }
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, texture.levels_ - 1);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GLint(sampler.minFilter));
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GLint(sampler.magFilter));
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GLint(sampler.wrapS));
     TEXMAP_GL_CHECK();
     return texture;
 }

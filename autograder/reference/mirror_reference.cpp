@@ -96,6 +96,25 @@ dvec3 unit(dvec3 v) {
     return v == dvec3(0) ? v : glm::normalize(v);
 }
 
+// GL 4.6 section 8.13, table 8.19: the face a direction reads, and where.
+// `doubtful` where two components tie for the largest magnitude to within
+// float rounding (the spec leaves the face to the implementation there).
+dvec4 cubeLookup(const std::vector<Texels>& faces, dvec3 d, bool& doubtful) {
+    if (faces.empty()) return dvec4(0, 0, 0, 1);  // none bound: an incomplete texture reads black
+    dvec3 a = glm::abs(d);
+    int face;
+    double sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z)
+        face = d.x >= 0 ? 0 : 1, ma = a.x, sc = d.x >= 0 ? -d.z : d.z, tc = -d.y;
+    else if (a.y >= a.z)
+        face = d.y >= 0 ? 2 : 3, ma = a.y, sc = d.x, tc = d.y >= 0 ? d.z : -d.z;
+    else
+        face = d.z >= 0 ? 4 : 5, ma = a.z, sc = d.z >= 0 ? d.x : -d.x, tc = -d.y;
+    double second = face < 2 ? std::max(a.y, a.z) : face < 4 ? std::max(a.x, a.z) : std::max(a.x, a.y);
+    if (ma - second < 1e-5 * ma) doubtful = true;
+    return faces[size_t(face)].bilinear(dvec2((sc / ma + 1) / 2, (tc / ma + 1) / 2));
+}
+
 const dvec4 kBackground(0.2, 0.22, 0.28, 1.0);  // common.glsl's MIRROR_BACKGROUND
 const double kSurfaceGrey = 0.08;               // common.glsl's SURFACE_GREY
 
@@ -128,6 +147,16 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
     for (const LabParam& p : lab.params)
         if (p.name == "shininess") shininess = p.value;
     if (scene.params.count("shininess")) shininess = scene.params.at("shininess").value;
+    double split = 0.5, gain = 8;
+    for (const LabParam& p : lab.params) {
+        if (p.name == "split") split = p.value;
+        if (p.name == "diffGain") gain = p.value;
+    }
+    if (scene.params.count("split")) split = scene.params.at("split").value;
+    if (scene.params.count("diffGain")) gain = scene.params.at("diffGain").value;
+    std::vector<Texels> cubeFaces;  // none: a scene without the cube map reads black at steps 8 and 9
+    if (const TextureDesc* cube = scene.texture("cubeMap"); step >= 8 && cube && cube->cube.size() == 6)
+        for (const std::string& face : cube->cube) cubeFaces.push_back(texelsOf(scene, face));
     std::vector<Picture> pictures;
     for (const PictureDesc& d : scene.pictures) {
         dvec3 x(d.axisX), y(d.axisY);
@@ -169,7 +198,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
                     want = step == 4 ? dvec4(hit.xy, 0, 1) : pictures[0].texels.bilinear(hit.xy);
                 if (step == 6) want += dvec4(highlight, 0);
             }
-            if (step == 7) {
+            if (step >= 7) {
                 want = kBackground;
                 double best = -1;
                 for (const Picture& pic : pictures) {
@@ -178,6 +207,11 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
                     if (hit.s >= 0 && (best < 0 || hit.s < best)) best = hit.s, want = pic.texels.bilinear(hit.xy);
                 }
             }
+            if (step >= 8) {
+                dvec4 cube = cubeLookup(cubeFaces, glm::dmat3(model2world) * r, doubtful);
+                if (step == 8 && !(i + 0.5 < split * w)) want = cube;
+                if (step == 9) want = dvec4(glm::min(glm::abs(dvec3(want) - dvec3(cube)) * gain, dvec3(1)), 1);
+            }
             if (doubtful) {
                 check.masked++;
                 continue;
@@ -185,9 +219,11 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
             check.pixels++;
             int worst = 0;
             for (int k = 0; k < 4; ++k) {
-                long ref = std::lround(std::clamp(want[k], 0.0, 1.0) * 255);
-                long gpu = std::lround(double(got[k]) * 255);
-                worst = std::max(worst, int(std::labs(ref - gpu)));
+                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255), gpu = std::round(double(got[k]) * 255);
+                double off = std::fabs(ref - gpu);
+                // Both saturated: equal, whatever the unamplified values.
+                if (step == 9) off = want[k] >= 1 && got[k] >= 1 ? 0 : std::ceil(off / gain - 1e-9);
+                worst = std::max(worst, int(off));
             }
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;

@@ -12,8 +12,10 @@ struct ShadingCheck {
     long pixels = 0;     // covered by the object and compared
     long masked = 0;     // left out: a hit within float error of a picture's border
     long nonFinite = 0;  // NaN or infinite channels in the GPU's float render
-    int worstSteps = 0;  // largest difference in 8-bit steps over the compared pixels
-    long overOne = 0;    // compared pixels more than one step off
+    // Largest difference in 8-bit steps over the compared pixels; for the
+    // amplified difference (step 9), of the difference before diffGain.
+    int worstSteps = 0;
+    long overOne = 0;  // compared pixels more than one step off
 };
 
 // Renders `scene` at `step` with `programs` (the solution's) and compares

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "error.h"
+#include "scene_panel.h"
 #include "test_util.h"
 
 namespace texmap {
@@ -95,7 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "UnknownTextureName"},
         BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nmin_filter = \"bilinear\"\n", "4:14",
                  "unknown min filter 'bilinear'", "UnknownMinFilter"},
-        BadScene{"[[texture]]\nname = \"t\"\n", "1:1", "exactly one of 'file' or 'procedural'", "TextureWithoutSource"},
+        BadScene{"[[texture]]\nname = \"t\"\n", "1:1", "exactly one of 'file', 'procedural' or 'cube'",
+                 "TextureWithoutSource"},
         BadScene{"[[texture]]\nname = \"t\"\nprocedural = \"checker\"\nsize = [0, 4]\n", "4:8", "texture.size",
                  "ZeroTextureSize"},
         BadScene{"[camera]\neye = [0, 0]\n", "2:7", "array of 3 numbers", "EyeWithTwoNumbers"},
@@ -133,6 +136,54 @@ TEST(Scene, EveryShippedSceneLoads) {
         }
     }
     EXPECT_GT(count, 0);
+}
+
+// Lab 3's cube map: six [[texture]]s by name, in GL's face order.
+TEST(Scene, ACubeMapNamesSixTexturesAndNothingElse) {
+    std::string faces;
+    for (int k = 0; k < 6; ++k)
+        faces += "[[texture]]\nname = \"f" + std::to_string(k) + "\"\nprocedural = \"uvgrid\"\n";
+    const std::string object = "[[object]]\nmesh = \"sphere\"\ntextures = [\"sky\"]\n";
+    Scene s = parseScene(
+        faces + "[[texture]]\nname = \"sky\"\ncube = [\"f0\", \"f1\", \"f2\", \"f3\", \"f4\", \"f5\"]\n" + object,
+        "cube.toml");
+    ASSERT_NE(s.texture("sky"), nullptr);
+    EXPECT_EQ(s.texture("sky")->cube, (std::vector<std::string>{"f0", "f1", "f2", "f3", "f4", "f5"}));
+    auto message = [&](const std::string& sky) {
+        try {
+            parseScene(faces + "[[texture]]\nname = \"sky\"\n" + sky + object, "cube.toml");
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("cube = [\"f0\", \"f1\"]\n").find("cube.toml:21:8: texture.cube must name six"),
+              std::string::npos)
+        << message("cube = [\"f0\", \"f1\"]\n");
+    EXPECT_NE(message("cube = [\"f0\", \"f1\", \"f2\", \"f3\", \"f4\", \"nine\"]\n").find("cube face 'nine'"),
+              std::string::npos);
+    EXPECT_NE(message("cube = [\"f0\", \"f1\", \"f2\", \"f3\", \"f4\", \"f5\"]\nprocedural = \"checker\"\n")
+                  .find("exactly one of 'file', 'procedural' or 'cube'"),
+              std::string::npos);
+}
+
+// The window's picture controls turn the axes as loaded, never drift them.
+TEST(ScenePanel, TurningAPictureKeepsItsAxesUnitAndPerpendicular) {
+    PictureDesc loaded;
+    loaded.axisX = glm::vec3(1, 0, 0), loaded.axisY = glm::vec3(0, -1, 0);
+    PictureDesc p = loaded;
+    turnPicture(loaded, 90, 0, p);
+    EXPECT_NEAR(glm::distance(p.axisX, glm::vec3(0, 0, -1)), 0, 1e-6);  // x turns to -z about +y
+    EXPECT_NEAR(glm::distance(p.axisY, glm::vec3(0, -1, 0)), 0, 1e-6);
+    for (float yaw : {-180.0f, -37.0f, 0.0f, 123.0f})
+        for (float roll : {-90.0f, 10.0f, 180.0f}) {
+            turnPicture(loaded, yaw, roll, p);
+            EXPECT_NEAR(glm::length(p.axisX), 1, 1e-6);
+            EXPECT_NEAR(glm::length(p.axisY), 1, 1e-6);
+            EXPECT_NEAR(glm::dot(p.axisX, p.axisY), 0, 1e-6);
+        }
+    turnPicture(loaded, 0, 90, p);  // a quarter roll: rows run along world -x
+    EXPECT_NEAR(glm::distance(p.axisY, glm::vec3(-1, 0, 0)), 0, 1e-6) << p.axisY.x << " " << p.axisY.y;
 }
 
 }  // namespace

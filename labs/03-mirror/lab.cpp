@@ -1,7 +1,8 @@
 // Lab 3: the mirror. Students hang a picture in the world (picture2world,
 // its inverse, model2picture), then make a sphere reflect it: the normal,
 // the highlight, the reflected eye ray, where it meets the picture, the
-// lookup, and several pictures where the nearest hit wins.
+// lookup, and several pictures where the nearest hit wins; then six pictures
+// around the scene beside a GL cube map of the same images.
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "error.h"
@@ -48,6 +49,8 @@ Lab makeLab() {
     lab.libraryFiles = {"common.glsl"};
     lab.studentFiles = {"mirror.glsl"};
     const std::vector<std::string> pictures = {"picture0", "picture1", "picture2", "picture3", "picture4", "picture5"};
+    std::vector<std::string> withCube = pictures;
+    withCube.push_back("cubeMap");
     lab.steps = {
         {"The unit normal as a colour: surfaceNormal", "smooth shading needs the normal renormalized", {}},
         {"The highlight alone: specular", "a large exponent makes a small, sharp highlight", {}},
@@ -60,13 +63,20 @@ Lab makeLab() {
          {"picture0"}},
         {"The mirror with the highlight", "the light's reflection on top of the picture's", {"picture0"}},
         {"Several pictures: the nearest hit wins", "s compares hits on different pictures", pictures},
+        {"Hung pictures left, a cube map of the same images right", "drag 'split'; the cube map ignores where p is",
+         withCube},
+        {"Difference of hung pictures and cube map, amplified", "the parallax: it fades as the pictures move away",
+         withCube},
     };
     lab.params = {
         {"shininess", 1, 1000, 200, "the highlight's exponent (the lecture's large alpha)"},
+        {"split", 0, 1, 0.5f, "where the side-by-side view splits"},
+        {"diffGain", 1, 64, 8, "amplification of the difference view"},
     };
     lab.setUniforms = setUniforms;
     lab.defines = [](const Specialization& s) {
-        return "#define PICTURES " + std::to_string(std::min(s.pictures, kMostPictures)) + "\n";
+        return "#define PICTURES " + std::to_string(std::min(s.pictures, kMostPictures)) + "\n#define HAVE_CUBE_MAP " +
+               (s.step >= 8 && s.sampler("cubeMap") ? "1" : "0") + "\n";
     };
     return lab;
 }

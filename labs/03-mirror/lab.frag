@@ -8,6 +8,9 @@
 //   5 the mirror: the first picture where r meets it, pictureColor
 //   6 the mirror with the highlight on top
 //   7 every picture of the scene, the nearest hit wins: nearer
+//   8 six pictures hung as a cube around the scene (left of `split`) beside
+//     a GL cube map made of the same six images (right)
+//   9 |step 7 - cube map| times diffGain: the parallax the cube map drops
 //
 // Each step is its own program: the framework compiles this file with
 // "#define STEP n" and "#define PICTURES k", the scene's number of pictures.
@@ -27,13 +30,22 @@ uniform vec3 pictureOrigin[6], pictureAxisX[6], pictureAxisY[6];
 uniform vec2 pictureSize[6];
 uniform sampler2D picture0, picture1, picture2, picture3, picture4, picture5;
 
+#if STEP >= 8
+// The same six images as a cube map: the hardware picks a face and a point on
+// it from a direction alone, as if the pictures were infinitely far away.
+uniform samplerCube cubeMap;
+uniform vec2 viewportSize;
+uniform float split;     // where the side by side view splits, 0..1 of the width
+uniform float diffGain;  // how much the difference view amplifies
+#endif
+
 mat4 modelToPicture(int k) {
     mat4 toPicture = world2picture(pictureOrigin[k], pictureAxisX[k], pictureAxisY[k], pictureSize[k].x,
                                    pictureSize[k].y);
     return model2picture(toPicture, model2world);
 }
 
-#if STEP == 7
+#if STEP >= 7
 // Each picture in turn; a hit replaces the best so far only when nearer.
 // Unrolled by the preprocessor: GLSL 3.30 indexes samplers by constants only.
 vec4 nearestPictureColor(vec3 p, vec3 r) {
@@ -95,6 +107,19 @@ void main() {
     outColor = vec4(0.5 + 0.5 * r, 1.0);
 #elif STEP == 7
     outColor = nearestPictureColor(pModel, r);
+#elif STEP >= 8
+    vec4 hung = nearestPictureColor(pModel, r);
+#if HAVE_CUBE_MAP
+    // A direction goes to world space by model2world's 3x3 part (w = 0).
+    vec4 cube = textureLod(cubeMap, mat3(model2world) * r, 0.0);
+#else
+    vec4 cube = vec4(0.0, 0.0, 0.0, 1.0);  // a scene without a cube map: black
+#endif
+#if STEP == 8
+    outColor = gl_FragCoord.x < split * viewportSize.x ? hung : cube;
+#else
+    outColor = vec4(min(abs(hung - cube).rgb * diffGain, vec3(1.0)), 1.0);
+#endif
 #else
     // Steps 4 to 6: the first picture alone. pictureColor reads level 0
     // itself, so calling it only on a hit is safe (no derivatives needed).

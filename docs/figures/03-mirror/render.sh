@@ -35,6 +35,12 @@ $TEXMAP render 03-mirror mirror-coarse --solution --step 6 -o docs/figures/03-mi
 # Several pictures (L3.10): the nearest hit wins.
 $TEXMAP render 03-mirror two-pictures --solution --step 7 -o docs/figures/03-mirror/two-pictures-step7.png
 
+# A cube map (no task): six hung pictures beside a GL cube map of the same images, then their
+# difference, amplified, for a cube of side 8 and one 100 times larger.
+$TEXMAP render 03-mirror cube-map --solution --step 8 -o docs/figures/03-mirror/cube-map-step8.png
+$TEXMAP render 03-mirror cube-map-diff --solution --step 9 -o docs/figures/03-mirror/cube-map-diff-step9.png
+$TEXMAP render 03-mirror cube-map-far --solution --step 9 -o docs/figures/03-mirror/cube-map-far-step9.png
+
 # The stiff scenes, each at its own step.
 $TEXMAP render 03-mirror edge-on --solution --step 5 -o docs/figures/03-mirror/edge-on-step5.png
 $TEXMAP render 03-mirror behind --solution --step 5 -o docs/figures/03-mirror/behind-step5.png
