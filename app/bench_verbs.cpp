@@ -201,8 +201,9 @@ static void batchTable(int batch, const Submissions& subs) {
 
 static int benchGrade(int runs, int batch, int failing, bool batchOnly) {
     Submissions subs = makeSubmissions(failing);
-    std::printf("grading labs 1 and 2 (%zu labs), this machine: %ld cores\n", loadPlans(projectRoot()).size(),
-                sysconf(_SC_NPROCESSORS_ONLN));
+    std::string labs;
+    for (const TestPlan& plan : loadPlans(projectRoot())) labs += (labs.empty() ? "" : ", ") + plan.lab;
+    std::printf("grading %s, this machine: %ld cores\n", labs.c_str(), sysconf(_SC_NPROCESSORS_ONLN));
     if (!batchOnly) {
         coldCache(true);
         std::vector<double> floors;
