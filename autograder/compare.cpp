@@ -12,7 +12,9 @@ namespace texmap {
 
 namespace {
 
-// Pixels as float RGBA rows, top first; NaN kept as NaN.
+// Pixels as float RGBA rows, top first, each finite value clamped to [0, 1]
+// as the display and the 8-bit goldens clamp it (a highlight over 1 is white,
+// not an error); NaN and infinity kept, to be counted.
 struct Pixels {
     int w = 0, h = 0;
     std::vector<float> v;
@@ -25,6 +27,8 @@ struct Pixels {
             rgba = OIIO::ImageBufAlgo::channels(image, 4, order, fill);
         }
         rgba.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, v.data());
+        for (float& x : v)
+            if (std::isfinite(x)) x = std::clamp(x, 0.0f, 1.0f);
     }
     const float* at(int x, int y) const { return &v[(size_t(y) * size_t(w) + size_t(x)) * 4]; }
 };

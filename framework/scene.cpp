@@ -329,6 +329,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
         p.texture = r.string("texture", "", true);
         if (!scene.texture(p.texture))
             r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "'");
+        if (!scene.texture(p.texture)->cube.empty())
+            r.fail(*r.node("texture"),
+                   "picture.texture: '" + p.texture + "' is a cube map; a picture shows a 2D texture");
         p.origin = r.vec<3>("origin", p.origin);
         p.axisX = r.vec<3>("axis_x", p.axisX);
         p.axisY = r.vec<3>("axis_y", p.axisY);

@@ -32,8 +32,8 @@ bool ScenePanel::draw(Scene& scene) {
         turned |= ImGui::SliderFloat("roll", &roll_[k], -180, 180, "%.0f deg");
         if (turned) turnPicture(loaded_[k], yaw_[k], roll_[k], p);
         // Kept inside the range the scene format accepts.
-        ImGui::DragFloat("width", &p.width, 0.05f, 1e-3f, 1e4f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-        ImGui::DragFloat("height", &p.height, 0.05f, 1e-3f, 1e4f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        ImGui::DragFloat("width", &p.width, 0.05f, 1e-6f, 1e6f, "%.4g", ImGuiSliderFlags_AlwaysClamp);
+        ImGui::DragFloat("height", &p.height, 0.05f, 1e-6f, 1e6f, "%.4g", ImGuiSliderFlags_AlwaysClamp);
         ImGui::TreePop();
     }
     if (scene.light && ImGui::TreeNode("light")) {

@@ -78,9 +78,12 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
 Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& sampler) {
     if (faces.size() != 6) throw Error("a cube map needs six faces");
     const int size = faces[0].spec().width;
-    for (const OIIO::ImageBuf& f : faces)
-        if (f.spec().width != size || f.spec().height != size)
-            throw Error("a cube map's six faces must be square and of one size");
+    static const char* const kFaces[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    for (size_t k = 0; k < 6; ++k)
+        if (faces[k].spec().width != size || faces[k].spec().height != size)
+            throw Error(std::string("a cube map's six faces must be square and of one size: face ") + kFaces[k] +
+                        " is " + std::to_string(faces[k].spec().width) + "x" + std::to_string(faces[k].spec().height) +
+                        ", face +x " + std::to_string(size) + "x" + std::to_string(faces[0].spec().height));
     Texture texture;
     texture.target_ = GL_TEXTURE_CUBE_MAP, texture.width_ = texture.height_ = size, texture.levels_ = 1;
     glGenTextures(1, &texture.id_);
@@ -100,6 +103,9 @@ Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& s
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, texture.levels_ - 1);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GLint(sampler.minFilter));
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GLint(sampler.magFilter));
+    // GL 3.3's default, said out loud: each face filtered on its own, as the
+    // hung pictures are, whatever a driver or an earlier caller chose.
+    glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GLint(sampler.wrapS));
     TEXMAP_GL_CHECK();

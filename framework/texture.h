@@ -71,7 +71,8 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
 // +Y, -Y, +Z, -Z, each image's row 0 at t = 0 of its face (the spec's
 // table of which direction reads which face at which s and t is in
 // docs/labs/03-mirror.md). Filters and wraps from `sampler` (all three wraps
-// the same as wrap_s); a mipmapped min filter builds the chain.
+// the same as wrap_s); a mipmapped min filter builds the chain. Leaves it
+// bound to GL_TEXTURE_CUBE_MAP on the active unit.
 Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& sampler);
 // glTexParameter for every field of `sampler`; builds the mip chain the
 // first time a mipmapped min filter asks for it (without it the texture is

@@ -4,6 +4,7 @@
 // and the GL bilinear rule for the picture lookup.
 #include <cmath>
 
+#include "error.h"
 #include "functions.h"
 #include "sampling.h"
 
@@ -236,6 +237,9 @@ std::vector<FunctionCase> specularCases() {
         add({1, 0, 0}, {-1, 0.1, 0}, {1, 0, 0}, alpha);         // light behind
     }
     add({0, 0, 1}, {1, 0, 0}, {-1, 0, 0.001}, 200);  // grazing light: n . l = 0
+    // Light behind, and still dot(r_l, v) > 0 (0.98): only the guard gives 0.
+    add({0, 0, 1}, {-0.995, 0, -0.0995}, {0.995, 0, 0.0995}, 20);
+    add({0, 0, 1}, {-0.995, 0, -0.0995}, {0.995, 0, 0.0995}, 200);
     return out;
 }
 
@@ -274,6 +278,12 @@ std::vector<FunctionCase> intersectCases() {
             double x = pp.x + s * rp.x, y = pp.y + s * rp.y;
             if (s >= 0 && x >= 0 && x <= 1 && y >= 0 && y <= 1) want = dvec3(s, x, y);
         }
+        // A case in the wrong group would charge a mistake twice, with the wrong hint.
+        const std::string g = group;
+        const bool hit = want.x >= 0, behind = rp.z != 0 && -pp.z / rp.z < 0;
+        if ((g == "hits inside" && !hit) || (g == "misses outside [0, 1]" && (hit || behind)) ||
+            (g == "behind (s < 0)" && !behind))
+            throw Error("reference/03-mirror.cpp: intersectPicture case " + show(p) + ", " + show(r) + " is not " + g);
         FunctionCase c;
         c.in = {p, r, m};
         c.expected = {want};
@@ -296,14 +306,16 @@ std::vector<FunctionCase> intersectCases() {
     add({0, 0, 1}, {0.1f, -0.1f, -1}, toWall, wallName, "hits inside");
     add({0.3f, -0.2f, 0.9f}, {-0.2f, 0.3f, -2}, toWall, wallName, "hits inside");
     add({0, 0, 0}, {0.8f, 0.3f, 0.9f}, toTurned, turnedName, "hits inside");
-    add({0.5f, 0.5f, 0.5f}, {0.6f, 0.5f, 0.4f}, toTurned, turnedName, "hits inside");
-    add({0.6f, 0.4f, 3}, {0, 0, -0.001f}, id, idName, "hits inside");  // r not unit: s = 3000
+    add({0.5f, 0.5f, 0.5f}, {-0.6f, -0.5f, -0.4f}, toTurned, turnedName, "hits inside");
+    add({0.6f, 0.4f, 3}, {0, 0, -0.004f}, id, idName, "hits inside");  // r not unit: s = 750
     // Misses outside the picture.
     add({0, 0, 1}, {0.9f, 0.1f, -1}, toWall, wallName, "misses outside [0, 1]");
     add({0, 0, 1}, {0, 0.5f, -1}, toWall, wallName, "misses outside [0, 1]");
     add({1.5f, 0.5f, 1}, {0, 0, -1}, id, idName, "misses outside [0, 1]");
     add({0.5f, -0.25f, 1}, {0, 0, -1}, id, idName, "misses outside [0, 1]");
-    add({0, 0, 0}, {-0.8f, -0.3f, 0.2f}, toTurned, turnedName, "misses outside [0, 1]");
+    add({0, 0, 0}, {0.8f, 2, 0.9f}, toTurned, turnedName, "misses outside [0, 1]");
+    add({-0.25f, 0.5f, 1}, {0, 0, -1}, id, idName, "misses outside [0, 1]");  // x < 0
+    add({0.5f, 1.25f, 1}, {0, 0, -1}, id, idName, "misses outside [0, 1]");   // y > 1
     // Behind: the line meets the picture, the ray does not.
     add({0.5f, 0.5f, 1}, {0, 0, 1}, id, idName, "behind (s < 0)");
     add({0, 0, 1}, {-0.1f, 0.2f, 1}, toWall, wallName, "behind (s < 0)");
@@ -331,7 +343,7 @@ std::vector<FunctionCase> intersectCases() {
 std::vector<FunctionCase> colorCases() {
     std::vector<FunctionCase> out;
     sampling::CodeTexture t{7, 5, glm::dvec4(0)};
-    const int clamp = 0x812F;
+    const int clamp = codes::kClampToEdge;
     for (glm::vec2 xy : {glm::vec2(0.5f, 0.5f), glm::vec2(0.2f, 0.7f), glm::vec2(0.9f, 0.15f), glm::vec2(0.37f, 0.43f),
                          glm::vec2(0.66f, 0.9f), glm::vec2(0, 0), glm::vec2(1, 1), glm::vec2(1, 0), glm::vec2(0, 1),
                          glm::vec2(0.5f, 0), glm::vec2(1, 0.3f)}) {
@@ -350,7 +362,7 @@ std::vector<FunctionCase> nearerCases() {
     std::vector<FunctionCase> out;
     for (glm::vec2 sb : {glm::vec2(1, 2), glm::vec2(2, 1), glm::vec2(0.5f, 0.5f), glm::vec2(0, 3), glm::vec2(3000, 2),
                          glm::vec2(1e-6f, 1), glm::vec2(2, -1), glm::vec2(0, -1), glm::vec2(5, -1), glm::vec2(-1, 2),
-                         glm::vec2(-1, -1), glm::vec2(-1, 0)}) {
+                         glm::vec2(-1, -1), glm::vec2(-1, 0), glm::vec2(1, 0), glm::vec2(0, 0)}) {
         FunctionCase c;
         c.in = {sb.x, sb.y};
         c.expected = {sb.x >= 0 && (sb.y < 0 || sb.x < sb.y)};

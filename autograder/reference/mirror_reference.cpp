@@ -123,6 +123,8 @@ const double kSurfaceGrey = 0.08;               // common.glsl's SURFACE_GREY
 ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step) {
     if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
     SceneRenderer renderer(scene, lab);
+    // Step 9 is compared unamplified: at its gain most of it would be clipped to 1.
+    if (step == 9) renderer.params()["diffGain"] = 1;
     const int w = scene.width, h = scene.height;
     auto render = [&](const std::string& extra, ColorFormat format) {
         Framebuffer target(w, h, format, scene.depth);
@@ -154,6 +156,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
     }
     if (scene.params.count("split")) split = scene.params.at("split").value;
     if (scene.params.count("diffGain")) gain = scene.params.at("diffGain").value;
+    if (step == 9) gain = 1;
     std::vector<Texels> cubeFaces;  // none: a scene without the cube map reads black at steps 8 and 9
     if (const TextureDesc* cube = scene.texture("cubeMap"); step >= 8 && cube && cube->cube.size() == 6)
         for (const std::string& face : cube->cube) cubeFaces.push_back(texelsOf(scene, face));
@@ -217,13 +220,14 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
                 continue;
             }
             check.pixels++;
+            // Against the 8-bit render and the float one (clamped, as the grader
+            // compares it), in 8-bit steps.
             int worst = 0;
             for (int k = 0; k < 4; ++k) {
-                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255), gpu = std::round(double(got[k]) * 255);
-                double off = std::fabs(ref - gpu);
-                // Both saturated: equal, whatever the unamplified values.
-                if (step == 9) off = want[k] >= 1 && got[k] >= 1 ? 0 : std::ceil(off / gain - 1e-9);
-                worst = std::max(worst, int(off));
+                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255);
+                double gpu8 = std::round(double(got[k]) * 255);
+                double gpuFloat = std::round(std::clamp(double(gotFloat[k]), 0.0, 1.0) * 255);
+                worst = std::max({worst, int(std::fabs(ref - gpu8)), int(std::fabs(ref - gpuFloat))});
             }
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;

@@ -10,8 +10,8 @@ namespace texmap {
 namespace {
 
 // A matrix is right when it moves what the lab moves with it: points
-// (w = 1) and directions (w = 0). So the tests apply it, and any matrix
-// that does the same (whatever its last row) passes.
+// (w = 1) and directions (w = 0). So the tests apply it and compare the
+// four components of the result, w included.
 const char* kPicture2WorldApplied =
     R"(vec4 picture2worldApplied(vec3 o, vec3 ux, vec3 uy, float w, float h, vec4 t) { return picture2world(o, ux, uy, w, h) * t; }
 )";

@@ -25,6 +25,22 @@ TEST(Compare, IdenticalImagesPass) {
     EXPECT_TRUE(passes(c, 0, 0.1));
 }
 
+// A float render may go over 1 (a highlight on a picture); shown, and in an
+// 8-bit golden, it is 1. Infinity is not clamped: it is counted.
+TEST(Compare, ValuesOverOneAreWhiteAndInfinityIsCounted) {
+    OIIO::ImageBuf bright = triangle(0);
+    const float gain[4] = {1.8f, 1.8f, 1.8f, 1.0f};
+    OIIO::ImageBufAlgo::mul(bright, bright, OIIO::cspan<float>(gain));
+    ImageComparison c = compareImages(bright, triangle(0), 0.02);
+    EXPECT_EQ(c.failed, 0);
+    EXPECT_EQ(c.maxError, 0);
+    const float inf[4] = {INFINITY, 0, 0, 1};
+    bright.setpixel(3, 20, inf);
+    c = compareImages(bright, triangle(0), 0.02);
+    EXPECT_EQ(c.nonFinite, 1);
+    EXPECT_FALSE(passes(c, 0.5, 1.01));
+}
+
 TEST(Compare, AOnePixelEdgeShiftIsNotAnError) {
     ImageComparison c = compareImages(triangle(1), triangle(0), 0.02);
     EXPECT_GT(c.maxError, 0.9) << "the plain difference sees the shift";

@@ -34,9 +34,9 @@ TEST(MirrorReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
             std::printf("%-18s %4d %8ld %7ld %6d\n", fs::path(path).stem().c_str(), step, c.pixels, c.masked,
                         c.worstSteps);
             EXPECT_EQ(c.nonFinite, 0) << path << " step " << step;
-            // Step 9 amplifies |hung - cube| before rounding: each side within
+            // Step 9 is rendered at gain 1 here: each side within
             // one step once rounded is within 1.5 before, so their difference
-            // is within 3 (measured: 3, on cube-map-far; 2 elsewhere).
+            // is within 3 (measured: 2).
             EXPECT_LE(c.worstSteps, step == 9 ? 3 : 1)
                 << path << " step " << step << ": " << c.overOne << " pixels over one step";
             EXPECT_LE(c.masked, c.pixels / 100 + 8) << path << " step " << step << ": too many pixels masked";
@@ -46,7 +46,7 @@ TEST(MirrorReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
     }
     std::printf(
         "all: %ld pixels compared, %ld masked (%.3f%%); largest error %d step(s) at steps 1 to 8, %d in "
-        "step 9's difference before its gain\n",
+        "step 9's difference (rendered at gain 1)\n",
         pixels, masked, 100.0 * double(masked) / double(std::max(pixels + masked, 1L)), worst, worstDifference);
     EXPECT_GT(pixels, 100000);
 }

@@ -26,6 +26,9 @@ void setUniforms(Program& program, const DrawState& d) {
         throw Error(
             where(d.scene.path, d.scene.pictures[kMostPictures].pos.line, d.scene.pictures[kMostPictures].pos.column) +
             "lab 3 hangs at most " + std::to_string(kMostPictures) + " pictures");
+    if (const TextureDesc* cube = d.scene.texture("cubeMap"); cube && cube->cube.empty())
+        throw Error(where(d.scene.path, cube->pos.line, cube->pos.column) +
+                    "texture 'cubeMap': lab 3 reads it as a samplerCube, so it must be a cube = [...] of six");
     for (size_t k = 0; k < d.scene.pictures.size(); ++k) {
         const PictureDesc& p = d.scene.pictures[k];
         std::string texture = "picture" + std::to_string(k);

@@ -28,7 +28,7 @@ mat4 picture2world(vec3 o, vec3 ux, vec3 uy, float w, float h) {
 // L3.2 Handout section 2, "Hanging the picture".
 // world2picture, the inverse of picture2world for the same o, ux, uy, w and
 // h. Work it out from the parts: the inverse of T R S is S^-1 R^-1 T^-1, and
-// a rotation's inverse is its transpose. w and h range from 1e-4 to 1e4.
+// a rotation's inverse is its transpose. w and h range from 1e-4 to 2e4.
 mat4 world2picture(vec3 o, vec3 ux, vec3 uy, float w, float h) {
     // No inverse(): these parts invert exactly, and a general inverse of a
     // picture 1e4 wide and 1e-4 high loses digits to the mixed magnitudes.
@@ -96,8 +96,9 @@ vec3 reflectEye(vec3 n, vec3 v) {
 // picture's plane z = 0. Return s and set xy to the x and y of p' + s r'
 // when s >= 0 and both lie in [0, 1], its edges included. Otherwise return
 // -1.0: r'_z = 0 (the ray is parallel to the plane), s < 0 (the picture is
-// behind), or x or y outside [0, 1]. A tiny r'_z gives a huge s or an
-// infinity: treat that like any other miss, never return NaN.
+// behind), or x or y outside [0, 1]. Only r'_z = 0 is parallel: a tiny
+// r'_z gives a huge or infinite s, which the [0, 1] test must reject (NaN
+// fails every comparison); never return NaN.
 float intersectPicture(vec3 p, vec3 r, mat4 model2picture, out vec2 xy) {
     xy = vec2(0.0);
     vec3 pp = (model2picture * vec4(p, 1.0)).xyz;  // a point: w = 1 brings the translation
@@ -124,7 +125,7 @@ vec4 pictureColor(sampler2D picture, vec2 xy) {
 
 // L3.10 Handout section 8, "Several pictures".
 // Whether a hit at s should replace the best hit so far, at best: true when
-// s is a hit (s >= 0) and there is no best yet (best < 0) or s is smaller.
+// s >= 0 and either best < 0 (no best yet) or s < best.
 // s is comparable between pictures because every picture's s is the same
 // parameter of the same model-space ray. A tie keeps the best (false).
 bool nearer(float s, float best) {
