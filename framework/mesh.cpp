@@ -1,5 +1,6 @@
 #include "mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "error.h"
@@ -98,8 +99,20 @@ MeshData makeDiamond(int sides) {
     return m;
 }
 
+const std::vector<std::string>& meshNames() {
+    static const std::vector<std::string> names = {"square", "sphere", "coarse-sphere", "cube", "diamond"};
+    return names;
+}
+
+std::string meshNameList() {
+    const auto& n = meshNames();
+    std::string list;
+    for (size_t i = 0; i < n.size(); ++i) list += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+    return list;
+}
+
 bool isMeshName(const std::string& n) {
-    return n == "square" || n == "sphere" || n == "coarse-sphere" || n == "cube" || n == "diamond";
+    return std::find(meshNames().begin(), meshNames().end(), n) != meshNames().end();
 }
 
 MeshData makeMesh(const std::string& name) {
@@ -110,7 +123,7 @@ MeshData makeMesh(const std::string& name) {
     if (name == "coarse-sphere") return makeSphere(12, 6);
     if (name == "cube") return makeCube();
     if (name == "diamond") return makeDiamond();
-    throw Error("unknown mesh '" + name + "' (expected square, sphere, coarse-sphere, cube or diamond)");
+    throw Error("unknown mesh '" + name + "' (expected " + meshNameList() + ")");
 }
 
 Mesh::Mesh(const MeshData& d)

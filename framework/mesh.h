@@ -32,6 +32,8 @@ MeshData makeDiamond(int sides = 16);
 // By name, for scene files: "square", "sphere", "coarse-sphere" (12 x 6), "cube", "diamond".
 MeshData makeMesh(const std::string& name);
 bool isMeshName(const std::string& name);
+const std::vector<std::string>& meshNames();  // every name makeMesh knows, in that order
+std::string meshNameList();                   // "square, sphere, ... or diamond", for messages
 
 class Mesh {
   public:

@@ -10,7 +10,7 @@
 
 namespace texmap {
 
-static OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& d) {
+OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& d) {
     try {
         if (d.procedural == "checker") return makeCheckerboard(d.width, d.height, d.cells);
         if (d.procedural == "uvgrid") return makeUvGrid(d.width, d.height, d.cells);

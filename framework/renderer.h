@@ -68,6 +68,10 @@ class SceneRenderer {
     std::unique_ptr<SamplerObject> canonical_;
 };
 
+// The image of a file or checker/uvgrid texture, as the renderer uploads it;
+// a bad file is reported at the [[texture]] that names it.
+OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& texture);
+
 // What SceneRenderer::defines(step) gives for this scene before anything
 // changes it, without loading an image or making a GL object.
 std::string sceneDefines(const Scene& scene, const Lab& lab, int step);

@@ -130,16 +130,28 @@ struct Runner {
         recordSetup = callsOpen;
     }
 
-    // After the scene panel changed a mesh: the renderer made again for the
-    // scene as edited (the menus' samplers and the sliders kept), and the
-    // images again, since the depth buffer may have come or gone.
-    void remakeRenderer() {
+    // The renderer made again for the scene as it is now, the panel's sliders
+    // kept; returns the menus' samplers, for reapplySamplers.
+    std::map<std::string, Sampler> remakeRenderer() {
         std::map<std::string, Sampler> chosen;
         for (const TextureDesc& t : scene->textures) chosen[t.name] = renderer->sampler(t.name);
         const auto params = renderer->params();
         renderer = std::make_unique<SceneRenderer>(*scene, lab);
         renderer->params() = params;
-        for (const auto& [name, s] : chosen) renderer->setSampler(name, s);
+        return chosen;
+    }
+
+    void reapplySamplers(const std::map<std::string, Sampler>& chosen) {
+        for (const auto& [name, s] : chosen) {
+            const Sampler fromScene = renderer->sampler(name);
+            if (std::memcmp(&s, &fromScene, sizeof s) != 0) renderer->setSampler(name, s);
+        }
+    }
+
+    // After the scene panel changed a mesh: the images made again too, since
+    // the depth buffer may have come or gone.
+    void remakeForEditedMesh() {
+        reapplySamplers(remakeRenderer());
         image = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
         referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
         large.reset(), largeReference.reset();
@@ -148,23 +160,17 @@ struct Runner {
     // The scene's textures and meshes made again, and drawn once, with the
     // calls recorded; the menu's sampler changes so far are made again after.
     void recordSceneSetup() {
-        std::map<std::string, Sampler> chosen;
-        for (const TextureDesc& t : scene->textures) chosen[t.name] = renderer->sampler(t.name);
-        const auto params = renderer->params();  // the panel's sliders, kept too
         GlCallLog setup, changes;
+        std::map<std::string, Sampler> chosen;
         {
             RecordGlCalls recording(setup);
-            renderer = std::make_unique<SceneRenderer>(*scene, lab);
-            renderer->params() = params;
+            chosen = remakeRenderer();
             renderScene(*program, *image);
         }
         calls.setup(setup);
         {
             RecordGlCalls recording(changes);
-            for (const auto& [name, s] : chosen) {
-                const Sampler fromScene = renderer->sampler(name);
-                if (std::memcmp(&s, &fromScene, sizeof s) != 0) renderer->setSampler(name, s);
-            }
+            reapplySamplers(chosen);
         }
         if (!changes.calls.empty()) calls.changed(changes);
         std::printf("GL calls for %s:\n%s", stem().c_str(), calls.text().c_str());
@@ -322,7 +328,7 @@ struct Runner {
             ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
         for (const TextureDesc& t : scene->textures)
             if (t.cube.empty()) drawSamplerMenu(t.name);  // a cube map keeps its own (SceneRenderer::setSampler)
-        if (scenePanel.draw(*scene)) remakeRenderer();
+        if (scenePanel.draw(*scene)) remakeForEditedMesh();
         ImGui::Separator();
         const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
         ImGui::TextWrapped("C: show %s   D: difference   G: GL calls", against);

@@ -301,8 +301,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
         Reader r(*t, path, "object.");
         ObjectDesc o;
         o.mesh = r.string("mesh", "", true);
-        if (!isMeshName(o.mesh))
-            r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (square, sphere, coarse-sphere, cube or diamond)");
+        if (!isMeshName(o.mesh)) r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (" + meshNameList() + ")");
         o.model2world = readTransform(r);
         glm::vec2 uvScale = r.vec<2>("uv_scale", glm::vec2(1)), uvOffset = r.vec<2>("uv_offset", glm::vec2(0));
         o.texMatrix = glm::mat3(glm::vec3(uvScale.x, 0, 0), glm::vec3(0, uvScale.y, 0), glm::vec3(uvOffset, 1));

@@ -41,13 +41,12 @@ bool ScenePanel::draw(Scene& scene) {
         ImGui::TreePop();
     }
     bool meshChanged = false;
-    static const char* const kMeshes[] = {"square", "sphere", "coarse-sphere", "cube", "diamond"};
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         ObjectDesc& o = scene.objects[i];
         std::string label = "mesh##" + std::to_string(i);
         if (!ImGui::BeginCombo(label.c_str(), o.mesh.c_str())) continue;
-        for (const char* m : kMeshes)
-            if (ImGui::Selectable(m, o.mesh == m) && o.mesh != m) o.mesh = m, meshChanged = true;
+        for (const std::string& m : meshNames())
+            if (ImGui::Selectable(m.c_str(), o.mesh == m) && o.mesh != m) o.mesh = m, meshChanged = true;
         ImGui::EndCombo();
     }
     if (meshChanged) {

@@ -4,7 +4,6 @@
 
 #include "error.h"
 #include "framebuffer.h"
-#include "procedural.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -39,9 +38,7 @@ Texels texelsOf(const Scene& scene, const std::string& name) {
         d.sampler.magFilter != GL_LINEAR || d.sampler.wrapS != GL_CLAMP_TO_EDGE || d.sampler.wrapT != GL_CLAMP_TO_EDGE)
         throw Error(where(scene.path, d.pos.line) +
                     "the reference reads pictures as LINEAR, CLAMP_TO_EDGE, flip = false");
-    OIIO::ImageBuf image = d.procedural == "uvgrid"    ? makeUvGrid(d.width, d.height, d.cells)
-                           : d.procedural == "checker" ? makeCheckerboard(d.width, d.height, d.cells)
-                                                       : loadImage(d.file);
+    OIIO::ImageBuf image = loadTextureImage(scene, d);
     const OIIO::ImageSpec& spec = image.spec();
     Texels t;
     t.width = spec.width, t.height = spec.height;
@@ -145,18 +142,9 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
     dvec3 light(0), lightColor(0);
     if (scene.light)
         light = dvec3(world2model * dvec4(dvec3(scene.light->position), 1)), lightColor = scene.light->color;
-    double shininess = 200;
-    for (const LabParam& p : lab.params)
-        if (p.name == "shininess") shininess = p.value;
-    if (scene.params.count("shininess")) shininess = scene.params.at("shininess").value;
-    double split = 0.5, gain = 8;
-    for (const LabParam& p : lab.params) {
-        if (p.name == "split") split = p.value;
-        if (p.name == "diffGain") gain = p.value;
-    }
-    if (scene.params.count("split")) split = scene.params.at("split").value;
-    if (scene.params.count("diffGain")) gain = scene.params.at("diffGain").value;
-    if (step == 9) gain = 1;
+    // The lab's defaults and the scene's values, as the renderer set them.
+    const double shininess = renderer.params().at("shininess"), split = renderer.params().at("split"),
+                 gain = renderer.params().at("diffGain");
     std::vector<Texels> cubeFaces;  // none: a scene without the cube map reads black at steps 8 and 9
     if (const TextureDesc* cube = scene.texture("cubeMap"); step >= 8 && cube && cube->cube.size() == 6)
         for (const std::string& face : cube->cube) cubeFaces.push_back(texelsOf(scene, face));
