@@ -77,6 +77,10 @@ std::vector<Mistake> loadVariants(const Lab& lab) {
 
 void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionDir, const std::string& outDir) {
     fs::create_directories(outDir);
+    // The earlier lab's files as solved: a mutant changes this lab's files only.
+    for (const std::string& f : lab.borrowedFiles)
+        fs::copy_file(lab.borrowedPath(solutionDir, f), outDir + "/" + fs::path(f).filename().string(),
+                      fs::copy_options::overwrite_existing);
     for (const std::string& file : lab.studentFiles) {
         std::string text = readTextFile(solutionDir + "/" + file);
         for (const MistakeChange& c : m.changes) {

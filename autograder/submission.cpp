@@ -69,16 +69,25 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
     std::string all;
     for (const Lab* lab : labs) {
         fs::create_directories(sub.staging + "/" + lab->id);
-        for (const std::string& file : lab->studentFiles) {
+        // A borrowed file ("03-mirror/mirror.glsl") is the student's own, from
+        // the other lab's folder, staged beside this lab's files (borrowedPath).
+        struct Wanted {
+            std::string file, staged, missing;  // as found in a submission, as staged, as reported missing
+        };
+        std::vector<Wanted> wanted;
+        for (const std::string& f : lab->borrowedFiles) wanted.push_back({f, fs::path(f).filename().string(), f});
+        for (const std::string& f : lab->studentFiles) wanted.push_back({lab->id + "/" + f, f, f});
+        for (const auto& [file, staged, missingName] : wanted) {
             bool found = false;
             std::string refusal;
-            for (const fs::path& candidate :
-                 {fs::path(dir) / lab->id / file, fs::path(dir) / "labs" / lab->id / file, fs::path(dir) / file}) {
+            // The last candidate holds a borrowed file in this lab's folder, as staged.
+            for (const fs::path& candidate : {fs::path(dir) / file, fs::path(dir) / "labs" / file,
+                                              fs::path(dir) / staged, fs::path(dir) / lab->id / staged}) {
                 std::string bytes, why;
                 if (readStudentFile(dir, candidate, bytes, why)) {
-                    std::ofstream(sub.staging + "/" + lab->id + "/" + file, std::ios::binary) << bytes;
+                    std::ofstream(sub.staging + "/" + lab->id + "/" + staged, std::ios::binary) << bytes;
                     used.insert(fs::relative(candidate, dir).string());
-                    all += lab->id + "/" + file + '\0' + hashBytes(bytes) + '\0';
+                    all += file + '\0' + hashBytes(bytes) + '\0';
                     found = true;
                     break;
                 }
@@ -92,7 +101,7 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
             if (!found && !refusal.empty())
                 sub.refused[lab->id].push_back(refusal);
             else if (!found)
-                sub.missing[lab->id].push_back(file);
+                sub.missing[lab->id].push_back(missingName);
         }
     }
     sub.hash = hashBytes(all);

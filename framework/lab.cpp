@@ -89,9 +89,17 @@ ProgramFiles Lab::programFiles(const std::string& dir) const {
     ProgramFiles files;
     files.vertex = {folder() + "/lab.vert"};
     for (const auto& f : libraryFiles) files.fragment.push_back(folder() + "/" + f);
+    for (const auto& f : borrowedFiles) files.fragment.push_back(borrowedPath(dir, f));
     for (const auto& f : studentFiles) files.fragment.push_back(dir + "/" + f);
     files.fragment.push_back(folder() + "/lab.frag");
     return files;
+}
+
+std::string Lab::borrowedPath(const std::string& dir, const std::string& borrowed) const {
+    namespace fs = std::filesystem;
+    fs::path own = fs::path(dir) / fs::path(borrowed).filename();
+    if (fs::exists(own)) return own.string();
+    return (fs::path(dir).parent_path() / borrowed).string();
 }
 
 std::vector<ShaderFile> Lab::functionFiles(const std::string& dir) const {
@@ -119,8 +127,11 @@ std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders)
 }
 
 void checkStudentFiles(const Lab& lab, const std::string& dir) {
-    for (const std::string& f : lab.studentFiles) {
-        std::string path = dir + "/" + f, why = studentFileProblem(path);
+    std::vector<std::string> paths;
+    for (const std::string& f : lab.borrowedFiles) paths.push_back(lab.borrowedPath(dir, f));
+    for (const std::string& f : lab.studentFiles) paths.push_back(dir + "/" + f);
+    for (const std::string& path : paths) {
+        std::string why = studentFileProblem(path);
         if (!why.empty() && why != "does not exist")
             throw Error(where(path) + why + " (the grader refuses such a file, so it is not run here either)");
     }

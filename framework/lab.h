@@ -39,6 +39,7 @@ struct Specialization {
     };
     const std::map<std::string, float>* params = nullptr;  // the lab's parameters, as set
     int pictures = 0;                                      // the scene's [[picture]]s
+    std::string mesh;                                      // the scene's first object's mesh
     float param(const std::string& name) const;
 };
 
@@ -62,7 +63,11 @@ struct Lab {
     std::string firstScene;                 // what `texmap run` opens: the lecture's opening picture
     std::vector<std::string> libraryFiles;  // the lab's own helpers, before the student files
     std::vector<std::string> studentFiles;  // fragment-stage files, in order
-    std::vector<LabStep> steps;             // step N is steps[N-1]
+    // Student files of an earlier lab that this lab's main file calls, as
+    // "03-mirror/mirror.glsl": lab 4 hits lab 3's pictures with the student's
+    // own intersectPicture. Before this lab's student files; see borrowedPath.
+    std::vector<std::string> borrowedFiles;
+    std::vector<LabStep> steps;  // step N is steps[N-1]
     std::vector<LabParam> params;
     // Uniforms beyond the common set (see renderer.h), e.g. model2picture.
     std::function<void(Program&, const DrawState&)> setUniforms;
@@ -78,6 +83,10 @@ struct Lab {
     // else the scene's own `step`, else the last. Throws Error naming the
     // scene when that step is not one of the lab's.
     int stepFor(const Scene& scene, int wanted = 0) const;
+    // Where a borrowed file is for the student files in `shaderDir`: in that
+    // folder itself (a staged submission holds it there), else beside it in
+    // the other lab's folder (labs/03-mirror for labs/04-diamond).
+    std::string borrowedPath(const std::string& shaderDir, const std::string& borrowed) const;
     // The lab's program with the student files from `shaderDir`.
     ProgramFiles programFiles(const std::string& shaderDir) const;
     // The lab's helpers and the student files from `shaderDir`, read: the

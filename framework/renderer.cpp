@@ -89,6 +89,7 @@ std::string sceneDefines(const Scene& scene, const Lab& lab, int step) {
     };
     s.params = &params;
     s.pictures = int(scene.pictures.size());
+    s.mesh = scene.objects.empty() ? "" : scene.objects[0].mesh;
     return lab.definesFor(s);
 }
 
@@ -101,6 +102,7 @@ std::string SceneRenderer::defines(int step) const {
     };
     s.params = &params_;
     s.pictures = int(scene_.pictures.size());
+    s.mesh = scene_.objects.empty() ? "" : scene_.objects[0].mesh;
     return lab_.definesFor(s);
 }
 

@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "framebuffer.h"
+#include "picture_reference.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -13,81 +14,6 @@ using glm::dmat4;
 using glm::dvec2;
 using glm::dvec3;
 using glm::dvec4;
-
-// A picture's texels as uploaded (RGBA8, row 0 at t = 0), read with
-// LINEAR and CLAMP_TO_EDGE at level 0 as GL 4.6 section 8.14.2 states.
-struct Texels {
-    int width = 0, height = 0;
-    std::vector<dvec4> texel;
-    dvec4 at(long i, long j) const {
-        i = std::clamp(i, 0L, long(width) - 1), j = std::clamp(j, 0L, long(height) - 1);
-        return texel[size_t(j * width + i)];
-    }
-    dvec4 bilinear(dvec2 xy) const {
-        double u = xy.x * width - 0.5, v = xy.y * height - 0.5;
-        long i = long(std::floor(u)), j = long(std::floor(v));
-        double a = u - double(i), b = v - double(j);
-        return (1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) +
-               a * b * at(i + 1, j + 1);
-    }
-};
-
-Texels texelsOf(const Scene& scene, const std::string& name) {
-    const TextureDesc& d = *scene.texture(name);
-    if (d.procedural == "texelcode" || d.rows != ImageRows::AsStored || d.sampler.minFilter != GL_LINEAR ||
-        d.sampler.magFilter != GL_LINEAR || d.sampler.wrapS != GL_CLAMP_TO_EDGE || d.sampler.wrapT != GL_CLAMP_TO_EDGE)
-        throw Error(where(scene.path, d.pos.line) +
-                    "the reference reads pictures as LINEAR, CLAMP_TO_EDGE, flip = false");
-    OIIO::ImageBuf image = loadTextureImage(scene, d);
-    const OIIO::ImageSpec& spec = image.spec();
-    Texels t;
-    t.width = spec.width, t.height = spec.height;
-    std::vector<float> px(size_t(spec.nchannels));
-    for (int j = 0; j < spec.height; ++j)
-        for (int i = 0; i < spec.width; ++i) {
-            image.getpixel(i, j, px.data(), spec.nchannels);
-            auto unorm8 = [](float f) { return std::round(std::clamp(double(f), 0.0, 1.0) * 255) / 255; };
-            dvec4 c(0, 0, 0, 1);
-            for (int k = 0; k < 4; ++k)
-                if (k < spec.nchannels) c[k] = unorm8(px[size_t(k)]);
-            if (spec.nchannels < 3) c.g = c.b = c.r;  // grey, as the upload copies it
-            t.texel.push_back(c);
-        }
-    return t;
-}
-
-// The picture in double: T R S from the scene's values, inverted exactly.
-struct Picture {
-    dmat4 model2picture;
-    Texels texels;
-};
-
-// One ray against one picture: s (or -1) and xy, and whether the hit lies
-// so close to the border, or the ray so close to the plane, that float
-// rounding may decide it either way.
-struct Hit {
-    double s = -1;
-    dvec2 xy{0};
-    bool doubtful = false;
-};
-
-Hit intersect(const Picture& pic, dvec3 p, dvec3 r) {
-    Hit h;
-    dvec3 pp(pic.model2picture * dvec4(p, 1)), rp(pic.model2picture * dvec4(r, 0));
-    if (rp.z == 0) return h;
-    double s = -pp.z / rp.z;
-    dvec2 xy = dvec2(pp) + s * dvec2(rp);
-    // What float rounding can move the hit by, in picture units: a few ULPs
-    // of the terms that make it (large for a tiny picture or a grazing ray).
-    const double e = 1e-6 * (std::max(std::fabs(pp.x), std::fabs(pp.y)) +
-                             std::fabs(s) * std::max(std::fabs(rp.x), std::fabs(rp.y)) + 1);
-    auto nearEdge = [e](double x) { return std::fabs(x) < e || std::fabs(x - 1) < e; };
-    if ((nearEdge(xy.x) && xy.y > -e && xy.y < 1 + e) || (nearEdge(xy.y) && xy.x > -e && xy.x < 1 + e))
-        h.doubtful = true;
-    if (std::fabs(s) < 1e-5) h.doubtful = true;  // the surface point on the picture's plane
-    if (s >= 0 && xy.x >= 0 && xy.x <= 1 && xy.y >= 0 && xy.y <= 1) h.s = s, h.xy = xy;
-    return h;
-}
 
 dvec3 unit(dvec3 v) {
     return v == dvec3(0) ? v : glm::normalize(v);
@@ -148,13 +74,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
     std::vector<Texels> cubeFaces;  // none: a scene without the cube map reads black at steps 8 and 9
     if (const TextureDesc* cube = scene.texture("cubeMap"); step >= 8 && cube && cube->cube.size() == 6)
         for (const std::string& face : cube->cube) cubeFaces.push_back(texelsOf(scene, face));
-    std::vector<Picture> pictures;
-    for (const PictureDesc& d : scene.pictures) {
-        dvec3 x(d.axisX), y(d.axisY);
-        dmat4 picture2world(dvec4(x * double(d.width), 0), dvec4(y * double(d.height), 0), dvec4(glm::cross(x, y), 0),
-                            dvec4(dvec3(d.origin), 1));
-        pictures.push_back({glm::inverse(picture2world) * model2world, texelsOf(scene, d.texture)});
-    }
+    std::vector<PictureRef> pictures = picturesOf(scene, model2world);
 
     ShadingCheck check;
     float pv[4], nv[4], got[4], gotFloat[4];
@@ -189,15 +109,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
                     want = step == 4 ? dvec4(hit.xy, 0, 1) : pictures[0].texels.bilinear(hit.xy);
                 if (step == 6) want += dvec4(highlight, 0);
             }
-            if (step >= 7) {
-                want = kBackground;
-                double best = -1;
-                for (const Picture& pic : pictures) {
-                    Hit hit = intersect(pic, p, r);
-                    doubtful |= hit.doubtful || (hit.s >= 0 && best >= 0 && std::fabs(hit.s - best) < 1e-5 * best);
-                    if (hit.s >= 0 && (best < 0 || hit.s < best)) best = hit.s, want = pic.texels.bilinear(hit.xy);
-                }
-            }
+            if (step >= 7) want = nearestPicture(pictures, p, r, kBackground, doubtful);
             if (step >= 8) {
                 dvec4 cube = cubeLookup(cubeFaces, glm::dmat3(model2world) * r, doubtful);
                 if (step == 8 && !(i + 0.5 < split * w)) want = cube;

@@ -93,6 +93,10 @@ TEST(Runner, TheMirrorLabsStepsInTheWindowEqualTheHeadlessRenders) {
     stepThroughEveryStep("03-mirror", "mirror");
 }
 
+TEST(Runner, TheDiamondLabsStepsInTheWindowEqualTheHeadlessRenders) {
+    stepThroughEveryStep("04-diamond", "diamond");
+}
+
 // Starts `texmap run` with these arguments; the window is focused when it returns.
 // `output`: a file for the runner's standard output, or "" to keep ours.
 pid_t startRunner(std::vector<std::string> args, const std::string& output = "") {

@@ -1,0 +1,213 @@
+#include "diamond_reference.h"
+
+#include <cmath>
+
+#include "error.h"
+#include "framebuffer.h"
+#include "mesh.h"
+#include "picture_reference.h"
+#include "renderer.h"
+
+namespace texmap {
+namespace {
+
+using glm::dmat4;
+using glm::dvec3;
+using glm::dvec4;
+
+const dvec4 kBackground(0.2, 0.22, 0.28, 1.0);  // lab 3's MIRROR_BACKGROUND
+const dvec4 kTrapped(0.45, 0.0, 0.05, 1.0);     // lab 4's TRAPPED_COLOR
+// Below this |cos^2(theta')| the float shader may decide total internal
+// reflection the other way: such pixels are masked.
+const double kCriticalBand = 1e-5;
+
+dvec3 unit(dvec3 v) {
+    return v == dvec3(0) ? v : glm::normalize(v);
+}
+
+// The lecture's refraction (section 1.4), flipped to v's side; zero past
+// the critical angle. `doubtful` near it.
+dvec3 refracted(dvec3 v, dvec3 n, double ratio, bool& doubtful) {
+    if (glm::dot(v, n) < 0) n = -n;
+    dvec3 up = -ratio * (v - glm::dot(v, n) * n);
+    double k = 1 - glm::dot(up, up);
+    if (std::fabs(k) < kCriticalBand) doubtful = true;
+    return k < 0 ? dvec3(0) : up - std::sqrt(k) * n;
+}
+
+double schlick(double c, double ratio) {
+    double r0 = (1 - ratio) / (1 + ratio);
+    r0 *= r0;
+    return r0 + (1 - r0) * std::pow(1 - c, 5);
+}
+
+// The exact reflectance for unpolarized light (the Fresnel equations).
+double fresnel(double c, double ratio) {
+    double sin2 = ratio * ratio * (1 - c * c);
+    if (sin2 > 1) return 1;
+    double ct = std::sqrt(1 - sin2);
+    double rs = (ratio * c - ct) / (ratio * c + ct), rp = (c - ratio * ct) / (c + ratio * ct);
+    return (rs * rs + rp * rp) / 2;
+}
+
+// Peter's dispersion formula for diamond, lambda in micrometres.
+double diamondIndex(double lambda) {
+    double L = lambda * lambda;
+    return std::sqrt(1 + 4.3356 * L / (L - 0.1060 * 0.1060) + 0.3306 * L / (L - 0.1750 * 0.1750));
+}
+
+// The faceted stone's planes (n, h), n outward, from the mesh's flat normals.
+std::vector<dvec4> facetsOf() {
+    MeshData m = makeDiamond();
+    std::vector<dvec4> out;
+    for (size_t i = 0; i < m.indices.size(); i += 3) {
+        dvec3 n(m.normals[m.indices[i]]);
+        dvec4 plane(n, glm::dot(n, dvec3(m.positions[m.indices[i]])));
+        bool known = false;
+        for (const dvec4& f : out) known |= glm::length(f - plane) < 1e-5;
+        if (!known) out.push_back(plane);
+    }
+    return out;
+}
+
+struct Stone {
+    bool faceted = false;
+    std::vector<dvec4> facets;
+    int bounces = 0;
+    const std::vector<PictureRef>* pictures = nullptr;
+
+    // Where p + s d leaves the stone, and the outward normal there.
+    double exit(dvec3 p, dvec3 d, dvec3& nOut, bool& doubtful) const {
+        if (!faceted) {
+            double a = glm::dot(d, d), b = glm::dot(p, d), c = glm::dot(p, p) - 1;
+            double s = std::max((std::sqrt(std::max(b * b - a * c, 0.0)) - b) / a, 0.0);
+            nOut = unit(p + s * d);
+            return s;
+        }
+        double best = -1, second = -1;
+        nOut = -d;
+        for (const dvec4& f : facets) {
+            dvec3 n(f);
+            double towards = glm::dot(n, d);
+            if (towards <= 0) continue;
+            double s = std::max((f.w - glm::dot(n, p)) / towards, 0.0);
+            if (best < 0 || s < best)
+                second = best, best = s, nOut = n;
+            else if (second < 0 || s < second)
+                second = s;
+        }
+        // Two facets within rounding: the ray meets an edge.
+        if (second >= 0 && second - best < 1e-5 * (1 + best)) doubtful = true;
+        return std::max(best, 0.0);
+    }
+
+    // lab.frag's throughStone: in, out at the first exit inside the critical
+    // angle, bouncing inside at most `bounces` times.
+    dvec4 through(dvec3 p, dvec3 n, dvec3 v, double eta, bool& doubtful) const {
+        dvec3 d = refracted(v, n, 1 / eta, doubtful);
+        if (d == dvec3(0)) return nearestPicture(*pictures, p, 2 * glm::dot(n, v) * n - v, kBackground, doubtful);
+        for (int bounce = 0; bounce <= bounces; ++bounce) {
+            dvec3 nOut;
+            p += exit(p, d, nOut, doubtful) * d;
+            dvec3 leaving = refracted(-d, nOut, eta, doubtful);
+            if (leaving != dvec3(0)) return nearestPicture(*pictures, p, leaving, kBackground, doubtful);
+            d = d - 2 * glm::dot(d, nOut) * nOut;
+        }
+        return kTrapped;
+    }
+};
+
+}  // namespace
+
+StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step) {
+    if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
+    SceneRenderer renderer(scene, lab);
+    if (step == 6) renderer.params()["diffGain"] = 1;
+    const int w = scene.width, h = scene.height;
+    auto render = [&](const std::string& extra, ColorFormat format) {
+        Framebuffer target(w, h, format, scene.depth);
+        target.bind();
+        renderer.draw(programs.get(renderer.defines(step) + extra), step, scene.camera, w, h);
+        return target.read();
+    };
+    OIIO::ImageBuf position = render("#define GBUFFER_POSITION 1\n", ColorFormat::RGBA32F);
+    OIIO::ImageBuf normal = render("#define GBUFFER_NORMAL 1\n", ColorFormat::RGBA32F);
+    OIIO::ImageBuf shown = render("", ColorFormat::RGBA8);
+    OIIO::ImageBuf shownFloat = render("", ColorFormat::RGBA32F);
+
+    const ObjectDesc& object = scene.objects[0];
+    dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
+    dmat4 world2eye(scene.hasCamera ? scene.camera.world2eye() : glm::mat4(1));
+    dvec3 eye(world2model * glm::inverse(world2eye)[3]);
+    const auto& params = renderer.params();
+    const double index = params.at("index"), gain = params.at("diffGain");
+    const bool fresnelOn = step == 5 || (step == 7 && params.at("fresnel") >= 0.5f);
+    const bool dispersion = step == 7 && params.at("dispersion") >= 0.5f;
+    std::vector<PictureRef> pictures = picturesOf(scene, model2world);
+    Stone stone;
+    stone.faceted = object.mesh == "diamond";
+    if (stone.faceted) stone.facets = facetsOf();
+    stone.bounces = step == 3 ? 0 : int(std::lround(params.at("bounces")));
+    stone.pictures = &pictures;
+
+    StoneCheck check;
+    float pv[4], nv[4], got[4], gotFloat[4];
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            position.getpixel(i, j, pv, 4);
+            if (pv[3] != 2.0f) continue;  // the background
+            normal.getpixel(i, j, nv, 4);
+            shown.getpixel(i, j, got, 4);
+            shownFloat.getpixel(i, j, gotFloat, 4);
+            for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
+            dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2])), v = unit(eye - p);
+            const double c = glm::dot(n, v);
+            bool doubtful = false;
+            dvec4 want(0, 0, 0, 1), exact(0, 0, 0, 1);
+            if (step == 1) want = dvec4(0.5 + 0.5 * refracted(v, n, 1 / index, doubtful), 1);
+            if (step == 2)
+                want = nearestPicture(pictures, p, refracted(v, n, 1 / index, doubtful), kBackground, doubtful);
+            if (step == 6)
+                want = dvec4(dvec3(std::min(std::fabs(schlick(c, 1 / index) - fresnel(c, 1 / index)) * gain, 1.0)), 1);
+            if (step >= 3 && step != 6) {
+                dvec4 mirror = fresnelOn ? nearestPicture(pictures, p, 2 * c * n - v, kBackground, doubtful) : dvec4(0);
+                auto weighed = [&](double eta, bool exactly) {
+                    dvec4 through = stone.through(p, n, v, eta, doubtful);
+                    if (!fresnelOn) return through;
+                    double r = exactly ? fresnel(c, 1 / eta) : schlick(c, 1 / eta);
+                    return through * (1 - r) + mirror * r;
+                };
+                for (bool exactly : {false, true}) {
+                    dvec4& out = exactly ? exact : want;
+                    if (!dispersion) {
+                        out = weighed(index, exactly);
+                        continue;
+                    }
+                    const double lambda[3] = {0.65, 0.55, 0.45};
+                    for (int ch = 0; ch < 3; ++ch) out[ch] = weighed(diamondIndex(lambda[ch]), exactly)[ch];
+                    out.a = 1;
+                }
+            }
+            if (doubtful) {
+                check.masked++;
+                continue;
+            }
+            check.pixels++;
+            int worst = 0;
+            for (int k = 0; k < 4; ++k) {
+                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255);
+                double gpu8 = std::round(double(got[k]) * 255);
+                double gpuFloat = std::round(std::clamp(double(gotFloat[k]), 0.0, 1.0) * 255);
+                worst = std::max({worst, int(std::fabs(ref - gpu8)), int(std::fabs(ref - gpuFloat))});
+                if (fresnelOn && step != 6)
+                    check.schlickVsExactSteps =
+                        std::max(check.schlickVsExactSteps,
+                                 int(std::fabs(ref - std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
+            }
+            check.worstSteps = std::max(check.worstSteps, worst);
+            check.overOne += worst > 1;
+        }
+    return check;
+}
+
+}  // namespace texmap

@@ -1,0 +1,24 @@
+// diamond_reference.h: lab 4's images recomputed on the CPU in double
+// precision, as lab 3's are (mirror_reference.h): from the rasterizer's own
+// surface points and normals, every path through the stone is traced again,
+// its exits and bounces, Schlick's weight and dispersion; the pictures are
+// read as GL's LINEAR lookup at level 0. The answers: never exported.
+#pragma once
+#include "mirror_reference.h"
+
+namespace texmap {
+
+struct StoneCheck : ShadingCheck {
+    // Where the step weighs mirror against stone (5 and 7 with Fresnel): the
+    // largest difference, in 8-bit steps, between the image Schlick's weight
+    // gives and the one the exact Fresnel equations would give.
+    int schlickVsExactSteps = 0;
+};
+
+// Renders `scene` at `step` with `programs` (the solution's) and compares
+// every covered pixel with the reference. Step 6 is rendered at diffGain 1,
+// so none of its difference is clipped. Throws Error for a scene the
+// reference does not handle (more than one object).
+StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step);
+
+}  // namespace texmap

@@ -1,0 +1,92 @@
+#include "picture_reference.h"
+
+#include <cmath>
+
+#include "error.h"
+#include "renderer.h"
+
+namespace texmap {
+
+using glm::dmat4;
+using glm::dvec2;
+using glm::dvec3;
+using glm::dvec4;
+
+dvec4 Texels::at(long i, long j) const {
+    i = std::clamp(i, 0L, long(width) - 1), j = std::clamp(j, 0L, long(height) - 1);
+    return texel[size_t(j * width + i)];
+}
+
+dvec4 Texels::bilinear(dvec2 xy) const {
+    double u = xy.x * width - 0.5, v = xy.y * height - 0.5;
+    long i = long(std::floor(u)), j = long(std::floor(v));
+    double a = u - double(i), b = v - double(j);
+    return (1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) +
+           a * b * at(i + 1, j + 1);
+}
+
+Texels texelsOf(const Scene& scene, const std::string& name) {
+    const TextureDesc& d = *scene.texture(name);
+    if (d.procedural == "texelcode" || d.rows != ImageRows::AsStored || d.sampler.minFilter != GL_LINEAR ||
+        d.sampler.magFilter != GL_LINEAR || d.sampler.wrapS != GL_CLAMP_TO_EDGE || d.sampler.wrapT != GL_CLAMP_TO_EDGE)
+        throw Error(where(scene.path, d.pos.line) +
+                    "the reference reads pictures as LINEAR, CLAMP_TO_EDGE, flip = false");
+    OIIO::ImageBuf image = loadTextureImage(scene, d);
+    const OIIO::ImageSpec& spec = image.spec();
+    Texels t;
+    t.width = spec.width, t.height = spec.height;
+    std::vector<float> px(size_t(spec.nchannels));
+    for (int j = 0; j < spec.height; ++j)
+        for (int i = 0; i < spec.width; ++i) {
+            image.getpixel(i, j, px.data(), spec.nchannels);
+            auto unorm8 = [](float f) { return std::round(std::clamp(double(f), 0.0, 1.0) * 255) / 255; };
+            dvec4 c(0, 0, 0, 1);
+            for (int k = 0; k < 4; ++k)
+                if (k < spec.nchannels) c[k] = unorm8(px[size_t(k)]);
+            if (spec.nchannels < 3) c.g = c.b = c.r;  // grey, as the upload copies it
+            t.texel.push_back(c);
+        }
+    return t;
+}
+
+std::vector<PictureRef> picturesOf(const Scene& scene, const dmat4& model2world) {
+    std::vector<PictureRef> pictures;
+    for (const PictureDesc& d : scene.pictures) {
+        dvec3 x(d.axisX), y(d.axisY);
+        dmat4 picture2world(dvec4(x * double(d.width), 0), dvec4(y * double(d.height), 0), dvec4(glm::cross(x, y), 0),
+                            dvec4(dvec3(d.origin), 1));
+        pictures.push_back({glm::inverse(picture2world) * model2world, texelsOf(scene, d.texture)});
+    }
+    return pictures;
+}
+
+Hit intersect(const PictureRef& pic, dvec3 p, dvec3 r) {
+    Hit h;
+    dvec3 pp(pic.model2picture * dvec4(p, 1)), rp(pic.model2picture * dvec4(r, 0));
+    if (rp.z == 0) return h;
+    double s = -pp.z / rp.z;
+    dvec2 xy = dvec2(pp) + s * dvec2(rp);
+    // What float rounding can move the hit by, in picture units: a few ULPs
+    // of the terms that make it (large for a tiny picture or a grazing ray).
+    const double e = 1e-6 * (std::max(std::fabs(pp.x), std::fabs(pp.y)) +
+                             std::fabs(s) * std::max(std::fabs(rp.x), std::fabs(rp.y)) + 1);
+    auto nearEdge = [e](double x) { return std::fabs(x) < e || std::fabs(x - 1) < e; };
+    if ((nearEdge(xy.x) && xy.y > -e && xy.y < 1 + e) || (nearEdge(xy.y) && xy.x > -e && xy.x < 1 + e))
+        h.doubtful = true;
+    if (std::fabs(s) < 1e-5) h.doubtful = true;  // the surface point on the picture's plane
+    if (s >= 0 && xy.x >= 0 && xy.x <= 1 && xy.y >= 0 && xy.y <= 1) h.s = s, h.xy = xy;
+    return h;
+}
+
+dvec4 nearestPicture(const std::vector<PictureRef>& pictures, dvec3 p, dvec3 r, dvec4 background, bool& doubtful) {
+    dvec4 color = background;
+    double best = -1;
+    for (const PictureRef& pic : pictures) {
+        Hit hit = intersect(pic, p, r);
+        doubtful |= hit.doubtful || (hit.s >= 0 && best >= 0 && std::fabs(hit.s - best) < 1e-5 * best);
+        if (hit.s >= 0 && (best < 0 || hit.s < best)) best = hit.s, color = pic.texels.bilinear(hit.xy);
+    }
+    return color;
+}
+
+}  // namespace texmap

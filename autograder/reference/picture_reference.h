@@ -1,0 +1,48 @@
+// picture_reference.h: lab 3's hung pictures in double precision, for the
+// double references of labs 3 and 4: the pictures' texels as uploaded, GL's
+// LINEAR lookup at level 0, and a ray's hit on a picture with a flag where
+// float rounding could decide it either way. The answers: never exported.
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "scene.h"
+
+namespace texmap {
+
+// A picture's texels as uploaded (RGBA8, row 0 at t = 0), read with
+// LINEAR and CLAMP_TO_EDGE at level 0 as GL 4.6 section 8.14.2 states.
+struct Texels {
+    int width = 0, height = 0;
+    std::vector<glm::dvec4> texel;
+    glm::dvec4 at(long i, long j) const;
+    glm::dvec4 bilinear(glm::dvec2 xy) const;
+};
+
+// Throws Error naming the scene's line for a texture the reference does not
+// read as the lab's pictures are read (LINEAR, CLAMP_TO_EDGE, flip = false).
+Texels texelsOf(const Scene& scene, const std::string& name);
+
+// A hung picture in double: T R S from the scene's values, inverted exactly.
+struct PictureRef {
+    glm::dmat4 model2picture;
+    Texels texels;
+};
+std::vector<PictureRef> picturesOf(const Scene& scene, const glm::dmat4& model2world);
+
+// One ray against one picture: s (or -1) and xy, and whether the hit lies
+// so close to the border, or the ray so close to the plane, that float
+// rounding may decide it either way.
+struct Hit {
+    double s = -1;
+    glm::dvec2 xy{0};
+    bool doubtful = false;
+};
+Hit intersect(const PictureRef& pic, glm::dvec3 p, glm::dvec3 r);
+
+// The nearest picture the ray p + s r meets, or `background`; `doubtful`
+// is set where a border or a tie between two pictures is within rounding.
+glm::dvec4 nearestPicture(const std::vector<PictureRef>& pictures, glm::dvec3 p, glm::dvec3 r, glm::dvec4 background,
+                          bool& doubtful);
+
+}  // namespace texmap

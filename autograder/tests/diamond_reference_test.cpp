@@ -1,0 +1,56 @@
+// Lab 4's solution against an independent double-precision reference: every
+// scene at every step, pixel by pixel, from the rasterizer's own surface
+// points and normals (reference/diamond_reference.h). The table it prints is
+// the one docs/labs/04-diamond.md and the instructor guide quote.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "context.h"
+#include "diamond_reference.h"
+#include "test_util.h"
+
+namespace texmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
+    if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
+    auto context = createHeadless();
+    const Lab& lab = findLab("04-diamond");
+    ProgramCache solution(lab.programFiles(shaderDir(lab, true, "")));
+    std::vector<std::string> scenes;
+    for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes")) scenes.push_back(e.path().string());
+    std::sort(scenes.begin(), scenes.end());
+    long pixels = 0, masked = 0;
+    int worst = 0, worstDifference = 0, schlickVsExact = 0;
+    std::printf("%-22s %4s %8s %7s %6s %8s\n", "scene", "step", "pixels", "masked", "worst", "exact");
+    for (const std::string& path : scenes) {
+        Scene scene = loadScene(path);
+        for (int step = 1; step <= lab.lastStep(); ++step) {
+            StoneCheck c = checkDiamondShading(scene, lab, solution, step);
+            std::printf("%-22s %4d %8ld %7ld %6d %8d\n", fs::path(path).stem().c_str(), step, c.pixels, c.masked,
+                        c.worstSteps, c.schlickVsExactSteps);
+            EXPECT_EQ(c.nonFinite, 0) << path << " step " << step;
+            // Step 6 is rendered at gain 1: two values each within rounding,
+            // their difference within 2.
+            EXPECT_LE(c.worstSteps, step == 6 ? 2 : 1)
+                << path << " step " << step << ": " << c.overOne << " pixels over one step";
+            EXPECT_LE(c.masked, c.pixels / 50 + 8) << path << " step " << step << ": too many pixels masked";
+            pixels += c.pixels, masked += c.masked;
+            (step == 6 ? worstDifference : worst) = std::max(step == 6 ? worstDifference : worst, c.worstSteps);
+            schlickVsExact = std::max(schlickVsExact, c.schlickVsExactSteps);
+        }
+    }
+    std::printf(
+        "all: %ld pixels compared, %ld masked (%.3f%%); largest error %d step(s), %d in step 6's difference "
+        "(rendered at gain 1); Schlick against the exact equations on the images: up to %d steps\n",
+        pixels, masked, 100.0 * double(masked) / double(std::max(pixels + masked, 1L)), worst, worstDifference,
+        schlickVsExact);
+    EXPECT_GT(pixels, 100000);
+}
+
+}  // namespace
+}  // namespace texmap

@@ -1,0 +1,114 @@
+// Lab 4: the diamond. Students refract the eye ray into the stone as the
+// lecture derives it, find where it leaves a sphere or a faceted stone,
+// bounce it inside past the critical angle, weigh the mirror against the
+// stone by Fresnel's equations, and split white light by diamond's
+// dispersion. The pictures are lab 3's, hit with the student's own lab 3
+// functions (borrowedFiles).
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "error.h"
+#include "lab.h"
+#include "mesh.h"
+
+namespace texmap {
+namespace {
+
+const int kMostPictures = 6;  // lab.frag's picture0 .. picture5
+const int kMostBounces = 8;
+
+// The faceted stone's planes dot(n, x) = h as (n, h), n outward: one per
+// facet of makeDiamond, read off its flat normals. A ray inside leaves
+// through the nearest plane it heads out of (the stone is convex).
+const std::vector<glm::vec4>& diamondFacets() {
+    static const std::vector<glm::vec4> facets = [] {
+        MeshData m = makeDiamond();
+        std::vector<glm::vec4> out;
+        for (size_t i = 0; i < m.indices.size(); i += 3) {
+            glm::vec3 n = m.normals[m.indices[i]];
+            glm::vec4 plane(n, glm::dot(n, m.positions[m.indices[i]]));
+            bool known = false;
+            for (const glm::vec4& f : out) known |= glm::length(f - plane) < 1e-5f;
+            if (!known) out.push_back(plane);
+        }
+        return out;
+    }();
+    return facets;
+}
+
+void setPictures(Program& program, const Scene& scene) {
+    program.setIfActive("pictureCount", int(std::min(scene.pictures.size(), size_t(kMostPictures))));
+    if (int(scene.pictures.size()) > kMostPictures)
+        throw Error(
+            where(scene.path, scene.pictures[kMostPictures].pos.line, scene.pictures[kMostPictures].pos.column) +
+            "lab 4 hangs at most " + std::to_string(kMostPictures) + " pictures");
+    for (size_t k = 0; k < scene.pictures.size(); ++k) {
+        const PictureDesc& p = scene.pictures[k];
+        std::string texture = "picture" + std::to_string(k);
+        if (p.texture != texture)
+            throw Error(where(scene.path, p.pos.line, p.pos.column) + "picture " + std::to_string(k + 1) +
+                        " shows texture '" + p.texture + "'; lab 4 reads picture " + std::to_string(k + 1) +
+                        " through the sampler '" + texture + "', so its [[texture]] must have that name");
+        std::string at = "[" + std::to_string(k) + "]";
+        program.setIfActive(("pictureOrigin" + at).c_str(), p.origin);
+        program.setIfActive(("pictureAxisX" + at).c_str(), p.axisX);
+        program.setIfActive(("pictureAxisY" + at).c_str(), p.axisY);
+        program.setIfActive(("pictureSize" + at).c_str(), glm::vec2(p.width, p.height));
+    }
+}
+
+void setUniforms(Program& program, const DrawState& d) {
+    if (d.object.mesh != "sphere" && d.object.mesh != "coarse-sphere" && d.object.mesh != "diamond")
+        throw Error(where(d.scene.path) + "lab 4 refracts through a sphere or the diamond, not a " + d.object.mesh);
+    glm::mat4 world2model = glm::inverse(d.object.model2world);
+    glm::vec3 eyeWorld(glm::inverse(d.world2eye)[3]);
+    program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
+    setPictures(program, d.scene);
+    program.setIfActive("channelCount", 3);
+    const auto& facets = diamondFacets();
+    for (size_t i = 0; i < facets.size(); ++i)
+        program.setIfActive(("facets[" + std::to_string(i) + "]").c_str(), facets[i]);
+}
+
+Lab makeLab() {
+    Lab lab;
+    lab.id = "04-diamond";
+    lab.title = "Diamond";
+    lab.firstScene = "diamond";
+    lab.libraryFiles = {"../03-mirror/common.glsl", "common.glsl"};
+    lab.borrowedFiles = {"03-mirror/mirror.glsl"};
+    lab.studentFiles = {"diamond.glsl"};
+    const std::vector<std::string> pictures = {"picture0", "picture1", "picture2", "picture3", "picture4", "picture5"};
+    lab.steps = {
+        {"The refracted eye ray as a colour: refractLecture", "bent towards -n: 1/2.4 of the sine", {}},
+        {"The lecture's diamond: the refracted ray meets the pictures",
+         "the ray never leaves the stone, as in the lecture", pictures},
+        {"Leaving the stone; rays trapped by total internal reflection in dark red",
+         "past 24.6 degrees inside, nothing gets out", pictures},
+        {"Bounces inside: total internal reflection, up to `bounces` times", "the red fills in with bounce count",
+         pictures},
+        {"Fresnel: Schlick's mix of the mirror and the stone", "the rim is a mirror, the middle a window", pictures},
+        {"Schlick against the exact Fresnel equations, amplified", "they part at grazing angles only", {}},
+        {"The full stone: bounces, Fresnel and dispersion", "the fire: blue bends more than red", pictures},
+    };
+    lab.params = {
+        {"index", 0.5f, 4, 2.4f, "the stone's index of refraction (light is that many times slower inside)"},
+        {"bounces", 0, float(kMostBounces), 4, "how often a ray may reflect inside (steps 4, 5 and 7)"},
+        {"fresnel", 0, 1, 1, "step 7: 1 weighs the mirror by Schlick, 0 shows the stone alone"},
+        {"dispersion", 0, 1, 1, "step 7: 1 gives each channel its own index of diamond, 0 uses `index`"},
+        {"diffGain", 1, 64, 8, "amplification of the Schlick-against-exact view"},
+    };
+    lab.setUniforms = setUniforms;
+    lab.defines = [](const Specialization& s) {
+        bool faceted = s.mesh == "diamond";
+        return "#define PICTURES " + std::to_string(std::min(s.pictures, kMostPictures)) + "\n#define FACETED " +
+               (faceted ? "1" : "0") + "\n#define FACETS " + std::to_string(diamondFacets().size()) +
+               "\n#define FRESNEL " + (s.step == 5 || (s.step == 7 && s.param("fresnel") >= 0.5f) ? "1" : "0") +
+               "\n#define DISPERSION " + (s.step == 7 && s.param("dispersion") >= 0.5f ? "1" : "0") + "\n";
+    };
+    return lab;
+}
+
+const bool registered = registerLab(makeLab());
+
+}  // namespace
+}  // namespace texmap
