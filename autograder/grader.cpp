@@ -331,12 +331,19 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
             }
             auto missing = sub.missing.find(labs[i]->id);
             if (missing != sub.missing.end()) {
-                std::string files;
-                for (const auto& f : missing->second) files += (files.empty() ? "" : ", ") + f;
+                std::string files, looked = labs[i]->id + "/, labs/" + labs[i]->id + "/ and the top folder";
+                for (const auto& f : missing->second) {
+                    files += (files.empty() ? "" : ", ") + f;
+                    // A borrowed file ("03-mirror/mirror.glsl") is the student's own earlier lab.
+                    if (size_t slash = f.find('/'); slash != std::string::npos)
+                        looked = f.substr(0, slash) + "/, labs/" + f.substr(0, slash) + "/, " + labs[i]->id +
+                                 "/ and the top folder; " + labs[i]->id + " calls your " + f.substr(0, slash) +
+                                 " functions";
+                }
                 for (const TestSpec& s : chosen[i]->tests)
-                    result.tests.push_back(blank(*labs[i], s, Verdict::Missing,
-                                                 "not found in the submission: " + files + " (looked in " +
-                                                     labs[i]->id + "/, labs/" + labs[i]->id + "/ and the top folder)"));
+                    result.tests.push_back(
+                        blank(*labs[i], s, Verdict::Missing,
+                              "not found in the submission: " + files + " (looked in " + looked + ")"));
                 continue;
             }
             size_t first = result.tests.size();
