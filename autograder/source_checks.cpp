@@ -29,7 +29,12 @@ SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::stri
     SourceFindings found;
     // The lab's own helpers count too (a student may call one that samples);
     // the student's files come last, so their definitions are the ones kept.
-    GlslSource all = readGlsl(readAll(lab.folder(), lab.libraryFiles) + readAll(shaderDir, lab.studentFiles));
+    // So are a borrowed earlier lab's files (lab 3's mirror.glsl for lab 4):
+    // a helper there that calls a forbidden function is still that call.
+    std::string borrowed;
+    for (const std::string& f : lab.borrowedFiles) borrowed += readTextFile(lab.borrowedPath(shaderDir, f)) + "\n";
+    GlslSource all =
+        readGlsl(readAll(lab.folder(), lab.libraryFiles) + borrowed + readAll(shaderDir, lab.studentFiles));
     std::map<std::string, std::string> taskOf;  // function -> task
     for (auto& [task, entry] : stubs.items()) {
         std::string function = entry.value("function", "");

@@ -73,16 +73,18 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
         // the other lab's folder, staged beside this lab's files (borrowedPath).
         struct Wanted {
             std::string file, staged, missing;  // as found in a submission, as staged, as reported missing
+            bool borrowed;
         };
         std::vector<Wanted> wanted;
-        for (const std::string& f : lab->borrowedFiles) wanted.push_back({f, fs::path(f).filename().string(), f});
-        for (const std::string& f : lab->studentFiles) wanted.push_back({lab->id + "/" + f, f, f});
-        for (const auto& [file, staged, missingName] : wanted) {
+        for (const std::string& f : lab->borrowedFiles) wanted.push_back({f, fs::path(f).filename().string(), f, true});
+        for (const std::string& f : lab->studentFiles) wanted.push_back({lab->id + "/" + f, f, f, false});
+        for (const auto& [file, staged, missingName, borrowed] : wanted) {
             bool found = false;
             std::string refusal;
-            // The last candidate holds a borrowed file in this lab's folder, as staged.
-            for (const fs::path& candidate : {fs::path(dir) / file, fs::path(dir) / "labs" / file,
-                                              fs::path(dir) / staged, fs::path(dir) / lab->id / staged}) {
+            std::vector<fs::path> candidates = {fs::path(dir) / file, fs::path(dir) / "labs" / file,
+                                                fs::path(dir) / staged};
+            if (borrowed) candidates.push_back(fs::path(dir) / lab->id / staged);  // in this lab's folder, as staged
+            for (const fs::path& candidate : candidates) {
                 std::string bytes, why;
                 if (readStudentFile(dir, candidate, bytes, why)) {
                     std::ofstream(sub.staging + "/" + lab->id + "/" + staged, std::ios::binary) << bytes;

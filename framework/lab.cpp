@@ -97,9 +97,13 @@ ProgramFiles Lab::programFiles(const std::string& dir) const {
 
 std::string Lab::borrowedPath(const std::string& dir, const std::string& borrowed) const {
     namespace fs = std::filesystem;
-    fs::path own = fs::path(dir) / fs::path(borrowed).filename();
-    if (fs::exists(own)) return own.string();
-    return (fs::path(dir).parent_path() / borrowed).string();
+    // "labs/04-diamond/" and "." name the folder too: its parent is the lab root.
+    fs::path folder = fs::absolute(dir).lexically_normal();
+    if (!folder.has_filename()) folder = folder.parent_path();
+    // Beside it first, as a submission is searched; then a staged copy in the folder itself.
+    fs::path beside = folder.parent_path() / borrowed;
+    fs::path own = folder / fs::path(borrowed).filename();
+    return (fs::exists(beside) || !fs::exists(own) ? beside : own).string();
 }
 
 std::vector<ShaderFile> Lab::functionFiles(const std::string& dir) const {

@@ -44,7 +44,10 @@ std::vector<FunctionCase> refractCases() {
         c.expected = {want};
         // u' carries the rounding of u times ratio; near the critical angle
         // sqrt(k) magnifies that of k by 1 / (2 sqrt(k)).
-        c.tolerance = 2e-6 * std::max(1.0, double(ratio)) * (1 + (k > 0 ? 0.05 / std::sqrt(k) : 0));
+        // Forms that start from dot(v, n) (the cosine form) also carry |v|^2's
+        // rounding, times ratio^2 / (2 sqrt(k)).
+        c.tolerance = 2e-6 * std::max(1.0, double(ratio)) * (1 + (k > 0 ? 0.05 / std::sqrt(k) : 0)) +
+                      (k > 0 ? 2e-7 * double(ratio) * double(ratio) / std::sqrt(k) : 0);
         c.call = "refractLecture(" + show(v) + ", " + show(n) + format(", %.7g)", ratio);
         c.group = group;
         out.push_back(std::move(c));
@@ -69,7 +72,8 @@ std::vector<FunctionCase> refractCases() {
     add(unit(0.3, 0.4, 0.87), unit(0.3, 0.4, 0.87), in, "normal incidence (v = n)");
     add(vec3(0, 0, -1), vec3(0, 0, 1), outward, "normal incidence (v = n)");  // leaving head-on
     // Grazing: v in the surface, sin(theta) = 1.
-    add(vec3(1, 0, 0), vec3(0, 0, 1), in, "grazing incidence");
+    // Not dot(v, n) = 0 exactly: which side v is on is a tie there (faceforward flips at 0).
+    add(unit(1, 0, 1e-6), vec3(0, 0, 1), in, "grazing incidence");
     add(unit(0.6, 0.8, 1e-4), vec3(0, 0, 1), in, "grazing incidence");
     add(unit(0, 1, 0.02), vec3(0, 0, 1), in, "grazing incidence");
     // Index 1: the straight ray, v' = -v.
@@ -204,7 +208,7 @@ std::vector<FunctionCase> schlickCases() {
     };
     for (float c : {0.9f, 0.7f, 0.5f, 0.3f, 0.1f}) add(c, 1 / 2.4f, "ordinary angles");
     add(0.6f, 1 / 1.5f, "ordinary angles");
-    add(0.2f, 2.4f, "ordinary angles");  // the same R0 from the dense side
+    add(0.95f, 2.4f, "ordinary angles");  // the same R0 from the dense side, inside its critical angle
     add(1, 1 / 2.4f, "head-on (c = 1): R0");
     add(1, 1 / 1.33f, "head-on (c = 1): R0");
     add(0, 1 / 2.4f, "grazing (c = 0): 1");

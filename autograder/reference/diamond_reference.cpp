@@ -56,9 +56,9 @@ double diamondIndex(double lambda) {
     return std::sqrt(1 + 4.3356 * L / (L - 0.1060 * 0.1060) + 0.3306 * L / (L - 0.1750 * 0.1750));
 }
 
-// The faceted stone's planes (n, h), n outward, from the mesh's flat normals.
-std::vector<dvec4> facetsOf() {
-    MeshData m = makeDiamond();
+// A faceted stone's planes (n, h), n outward, from the mesh's flat normals.
+std::vector<dvec4> facetsOf(const std::string& mesh) {
+    MeshData m = makeMesh(mesh);
     std::vector<dvec4> out;
     for (size_t i = 0; i < m.indices.size(); i += 3) {
         dvec3 n(m.normals[m.indices[i]]);
@@ -145,8 +145,8 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     const bool dispersion = step == 7 && params.at("dispersion") >= 0.5f;
     std::vector<PictureRef> pictures = picturesOf(scene, model2world);
     Stone stone;
-    stone.faceted = object.mesh == "diamond";
-    if (stone.faceted) stone.facets = facetsOf();
+    stone.faceted = object.mesh != "sphere" && object.mesh != "coarse-sphere";
+    if (stone.faceted) stone.facets = facetsOf(object.mesh);
     stone.bounces = step == 3 ? 0 : int(std::lround(params.at("bounces")));
     stone.pictures = &pictures;
 

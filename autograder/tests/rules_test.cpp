@@ -72,6 +72,33 @@ INSTANTIATE_TEST_SUITE_P(Ways, HardwareCallIn, ::testing::ValuesIn(kCalls),
                              return std::string(info.param.name);
                          });
 
+// Lab 4 compiles the student's own lab 3 file before its own: a helper
+// hidden there is still a call the rule sees, and costs only lab 4's task.
+TEST(Rules, AForbiddenCallThroughTheBorrowedLab3FileIsFlagged) {
+    test::TempDir dir;
+    test::plantLab(dir.path, "03-mirror", true, [](std::string& text) {
+        text += "\nvec3 bentRay(vec3 v, vec3 n, float r) { return refract(-v, n, r); }\n";
+    });
+    test::plantLab(dir.path, "04-diamond", true, [](std::string& text) {
+        size_t body = text.find("{", text.find("vec3 refractLecture(")) + 1;
+        text.insert(body, "\n    if (dot(v, n) < 0.0) n = -n;\n    return bentRay(v, n, ratio);\n");
+    });
+    GradeOptions o;
+    o.labs = {"03-mirror", "04-diamond"};
+    GradeResult r = gradeSubmission(dir.path, o);
+    bool seen = false;
+    for (const auto& t : r.tests) {
+        if (t.lab == "03-mirror") {
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << t.output;
+        }
+        if (t.lab != "04-diamond" || t.id != "function:refractLecture") continue;
+        seen = true;
+        EXPECT_EQ(t.score, 0) << t.output;
+        EXPECT_NE(t.output.find("refractLecture -> bentRay calls refract()"), std::string::npos) << t.output;
+    }
+    EXPECT_TRUE(seen);
+}
+
 TEST(Rules, BehaviourCatchesACallTheSourceReaderMisses) {
     // A plan whose rule forbids only texture(): the source reader lets
     // textureLod through, and the probe's second run with other sampler

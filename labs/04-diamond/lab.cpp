@@ -5,6 +5,7 @@
 // dispersion. The pictures are lab 3's, hit with the student's own lab 3
 // functions (borrowedFiles).
 #include <glm/gtc/matrix_inverse.hpp>
+#include <map>
 
 #include "error.h"
 #include "lab.h"
@@ -16,23 +17,28 @@ namespace {
 const int kMostPictures = 6;  // lab.frag's picture0 .. picture5
 const int kMostBounces = 8;
 
-// The faceted stone's planes dot(n, x) = h as (n, h), n outward: one per
-// facet of makeDiamond, read off its flat normals. A ray inside leaves
-// through the nearest plane it heads out of (the stone is convex).
-const std::vector<glm::vec4>& diamondFacets() {
-    static const std::vector<glm::vec4> facets = [] {
-        MeshData m = makeDiamond();
-        std::vector<glm::vec4> out;
-        for (size_t i = 0; i < m.indices.size(); i += 3) {
-            glm::vec3 n = m.normals[m.indices[i]];
-            glm::vec4 plane(n, glm::dot(n, m.positions[m.indices[i]]));
-            bool known = false;
-            for (const glm::vec4& f : out) known |= glm::length(f - plane) < 1e-5f;
-            if (!known) out.push_back(plane);
-        }
-        return out;
-    }();
-    return facets;
+// A faceted stone's planes dot(n, x) = h as (n, h), n outward: one per
+// facet of the mesh, read off its flat normals. A ray inside leaves through
+// the nearest plane it heads out of (our faceted meshes are convex; the
+// square is one plane, which a ray through it never heads out of).
+const std::vector<glm::vec4>& facetsOf(const std::string& mesh) {
+    static std::map<std::string, std::vector<glm::vec4>> cache;
+    auto [it, added] = cache.try_emplace(mesh);
+    if (!added) return it->second;
+    MeshData m = makeMesh(mesh);
+    for (size_t i = 0; i < m.indices.size(); i += 3) {
+        glm::vec3 n = m.normals[m.indices[i]];
+        glm::vec4 plane(n, glm::dot(n, m.positions[m.indices[i]]));
+        bool known = false;
+        for (const glm::vec4& f : it->second) known |= glm::length(f - plane) < 1e-5f;
+        if (!known) it->second.push_back(plane);
+    }
+    return it->second;
+}
+
+// The spheres are traced as the exact unit sphere; every other mesh by its facets.
+bool isFaceted(const std::string& mesh) {
+    return mesh != "sphere" && mesh != "coarse-sphere";
 }
 
 void setPictures(Program& program, const Scene& scene) {
@@ -57,14 +63,13 @@ void setPictures(Program& program, const Scene& scene) {
 }
 
 void setUniforms(Program& program, const DrawState& d) {
-    if (d.object.mesh != "sphere" && d.object.mesh != "coarse-sphere" && d.object.mesh != "diamond")
-        throw Error(where(d.scene.path) + "lab 4 refracts through a sphere or the diamond, not a " + d.object.mesh);
     glm::mat4 world2model = glm::inverse(d.object.model2world);
     glm::vec3 eyeWorld(glm::inverse(d.world2eye)[3]);
     program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
     setPictures(program, d.scene);
     program.setIfActive("channelCount", 3);
-    const auto& facets = diamondFacets();
+    if (!isFaceted(d.object.mesh)) return;
+    const auto& facets = facetsOf(d.object.mesh);
     for (size_t i = 0; i < facets.size(); ++i)
         program.setIfActive(("facets[" + std::to_string(i) + "]").c_str(), facets[i]);
 }
@@ -99,9 +104,9 @@ Lab makeLab() {
     };
     lab.setUniforms = setUniforms;
     lab.defines = [](const Specialization& s) {
-        bool faceted = s.mesh == "diamond";
+        bool faceted = !s.mesh.empty() && isFaceted(s.mesh);
         return "#define PICTURES " + std::to_string(std::min(s.pictures, kMostPictures)) + "\n#define FACETED " +
-               (faceted ? "1" : "0") + "\n#define FACETS " + std::to_string(diamondFacets().size()) +
+               (faceted ? "1" : "0") + "\n#define FACETS " + std::to_string(faceted ? facetsOf(s.mesh).size() : 1) +
                "\n#define FRESNEL " + (s.step == 5 || (s.step == 7 && s.param("fresnel") >= 0.5f) ? "1" : "0") +
                "\n#define DISPERSION " + (s.step == 7 && s.param("dispersion") >= 0.5f ? "1" : "0") + "\n";
     };

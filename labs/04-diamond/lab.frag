@@ -12,7 +12,7 @@
 //     (`dispersion`: each channel its own index from diamondIndex)
 //
 // Each step is its own program, compiled with "#define STEP n" and the
-// scene's choices: PICTURES k, FACETED (the diamond mesh, whose FACETS
+// scene's choices: PICTURES k, FACETED (any mesh but a sphere, whose FACETS
 // planes are the uniform facets), FRESNEL and DISPERSION.
 in vec3 pModel;
 in vec3 nModel;
