@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "error.h"
-#include "framebuffer.h"
 #include "mesh.h"
 #include "picture_reference.h"
 #include "renderer.h"
@@ -124,16 +123,9 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     SceneRenderer renderer(scene, lab);
     if (step == 6) renderer.params()["diffGain"] = 1;
     const int w = scene.width, h = scene.height;
-    auto render = [&](const std::string& extra, ColorFormat format) {
-        Framebuffer target(w, h, format, scene.depth);
-        target.bind();
-        renderer.draw(programs.get(renderer.defines(step) + extra), step, scene.camera, w, h);
-        return target.read();
-    };
-    OIIO::ImageBuf position = render("#define GBUFFER_POSITION 1\n", ColorFormat::RGBA32F);
-    OIIO::ImageBuf normal = render("#define GBUFFER_NORMAL 1\n", ColorFormat::RGBA32F);
-    OIIO::ImageBuf shown = render("", ColorFormat::RGBA8);
-    OIIO::ImageBuf shownFloat = render("", ColorFormat::RGBA32F);
+    ReferenceRenders rendered = renderForReference(renderer, programs, scene, step);
+    const OIIO::ImageBuf &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
+                         &shownFloat = rendered.shownFloat;
 
     const ObjectDesc& object = scene.objects[0];
     dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
@@ -193,17 +185,13 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
                 continue;
             }
             check.pixels++;
-            int worst = 0;
-            for (int k = 0; k < 4; ++k) {
-                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255);
-                double gpu8 = std::round(double(got[k]) * 255);
-                double gpuFloat = std::round(std::clamp(double(gotFloat[k]), 0.0, 1.0) * 255);
-                worst = std::max({worst, int(std::fabs(ref - gpu8)), int(std::fabs(ref - gpuFloat))});
-                if (fresnelOn && step != 6)
-                    check.schlickVsExactSteps =
-                        std::max(check.schlickVsExactSteps,
-                                 int(std::fabs(ref - std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
-            }
+            int worst = stepsOff(want, got, gotFloat);
+            // Schlick's image against the exact equations', in the same 8-bit steps.
+            if (fresnelOn && step != 6)
+                for (int k = 0; k < 4; ++k)
+                    check.schlickVsExactSteps = std::max(
+                        check.schlickVsExactSteps, int(std::fabs(std::round(std::clamp(want[k], 0.0, 1.0) * 255) -
+                                                                 std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;
         }

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "error.h"
-#include "framebuffer.h"
 #include "picture_reference.h"
 #include "renderer.h"
 
@@ -49,16 +48,9 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
     // Step 9 is compared unamplified: at its gain most of it would be clipped to 1.
     if (step == 9) renderer.params()["diffGain"] = 1;
     const int w = scene.width, h = scene.height;
-    auto render = [&](const std::string& extra, ColorFormat format) {
-        Framebuffer target(w, h, format, scene.depth);
-        target.bind();
-        renderer.draw(programs.get(renderer.defines(step) + extra), step, scene.camera, w, h);
-        return target.read();
-    };
-    OIIO::ImageBuf position = render("#define GBUFFER_POSITION 1\n", ColorFormat::RGBA32F);
-    OIIO::ImageBuf normal = render("#define GBUFFER_NORMAL 1\n", ColorFormat::RGBA32F);
-    OIIO::ImageBuf shown = render("", ColorFormat::RGBA8);
-    OIIO::ImageBuf shownFloat = render("", ColorFormat::RGBA32F);
+    ReferenceRenders rendered = renderForReference(renderer, programs, scene, step);
+    const OIIO::ImageBuf &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
+                         &shownFloat = rendered.shownFloat;
 
     // The scene in double, as lab.cpp sets it up in float.
     const ObjectDesc& object = scene.objects[0];
@@ -120,15 +112,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
                 continue;
             }
             check.pixels++;
-            // Against the 8-bit render and the float one (clamped, as the grader
-            // compares it), in 8-bit steps.
-            int worst = 0;
-            for (int k = 0; k < 4; ++k) {
-                double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255);
-                double gpu8 = std::round(double(got[k]) * 255);
-                double gpuFloat = std::round(std::clamp(double(gotFloat[k]), 0.0, 1.0) * 255);
-                worst = std::max({worst, int(std::fabs(ref - gpu8)), int(std::fabs(ref - gpuFloat))});
-            }
+            int worst = stepsOff(want, got, gotFloat);
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;
         }

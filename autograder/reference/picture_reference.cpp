@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "error.h"
+#include "framebuffer.h"
 #include "renderer.h"
 
 namespace texmap {
@@ -87,6 +88,29 @@ dvec4 nearestPicture(const std::vector<PictureRef>& pictures, dvec3 p, dvec3 r, 
         if (hit.s >= 0 && (best < 0 || hit.s < best)) best = hit.s, color = pic.texels.bilinear(hit.xy);
     }
     return color;
+}
+
+ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step) {
+    auto render = [&](const std::string& extra, ColorFormat format) {
+        Framebuffer target(scene.width, scene.height, format, scene.depth);
+        target.bind();
+        renderer.draw(programs.get(renderer.defines(step) + extra), step, scene.camera, scene.width, scene.height);
+        return target.read();
+    };
+    return {render("#define GBUFFER_POSITION 1\n", ColorFormat::RGBA32F),
+            render("#define GBUFFER_NORMAL 1\n", ColorFormat::RGBA32F), render("", ColorFormat::RGBA8),
+            render("", ColorFormat::RGBA32F)};
+}
+
+int stepsOff(dvec4 want, const float got[4], const float gotFloat[4]) {
+    int worst = 0;
+    for (int k = 0; k < 4; ++k) {
+        double ref = std::round(std::clamp(want[k], 0.0, 1.0) * 255);
+        double gpu8 = std::round(double(got[k]) * 255);
+        double gpuFloat = std::round(std::clamp(double(gotFloat[k]), 0.0, 1.0) * 255);
+        worst = std::max({worst, int(std::fabs(ref - gpu8)), int(std::fabs(ref - gpuFloat))});
+    }
+    return worst;
 }
 
 }  // namespace texmap

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "program.h"
 #include "scene.h"
 
 namespace texmap {
@@ -44,5 +45,19 @@ Hit intersect(const PictureRef& pic, glm::dvec3 p, glm::dvec3 r);
 // is set where a border or a tie between two pictures is within rounding.
 glm::dvec4 nearestPicture(const std::vector<PictureRef>& pictures, glm::dvec3 p, glm::dvec3 r, glm::dvec4 background,
                           bool& doubtful);
+
+class SceneRenderer;
+
+// What a double reference reads of one step: the rasterizer's own surface
+// points and normals (float G-buffers, alpha 2 where covered) and the
+// shaded image as 8 bits and as float.
+struct ReferenceRenders {
+    OIIO::ImageBuf position, normal, shown, shownFloat;
+};
+ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step);
+
+// How far the 8-bit render and the float one (clamped, as the grader compares
+// it) are from `want`, in 8-bit steps: the larger, over the four channels.
+int stepsOff(glm::dvec4 want, const float got[4], const float gotFloat[4]);
 
 }  // namespace texmap

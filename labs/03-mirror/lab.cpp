@@ -22,26 +22,10 @@ void setUniforms(Program& program, const DrawState& d) {
     program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
     glm::vec3 light = d.scene.light ? d.scene.light->position : glm::vec3(0);
     program.setIfActive("lightModel", glm::vec3(world2model * glm::vec4(light, 1)));
-    if (int(d.scene.pictures.size()) > kMostPictures)
-        throw Error(
-            where(d.scene.path, d.scene.pictures[kMostPictures].pos.line, d.scene.pictures[kMostPictures].pos.column) +
-            "lab 3 hangs at most " + std::to_string(kMostPictures) + " pictures");
+    setHungPictures(program, d.scene, "lab 3", kMostPictures);
     if (const TextureDesc* cube = d.scene.texture("cubeMap"); cube && cube->cube.empty())
         throw Error(where(d.scene.path, cube->pos.line, cube->pos.column) +
                     "texture 'cubeMap': lab 3 reads it as a samplerCube, so it must be a cube = [...] of six");
-    for (size_t k = 0; k < d.scene.pictures.size(); ++k) {
-        const PictureDesc& p = d.scene.pictures[k];
-        std::string texture = "picture" + std::to_string(k);
-        if (p.texture != texture)
-            throw Error(where(d.scene.path, p.pos.line, p.pos.column) + "picture " + std::to_string(k + 1) +
-                        " shows texture '" + p.texture + "'; lab 3 reads picture " + std::to_string(k + 1) +
-                        " through the sampler '" + texture + "', so its [[texture]] must have that name");
-        std::string at = "[" + std::to_string(k) + "]";
-        program.setIfActive(("pictureOrigin" + at).c_str(), p.origin);
-        program.setIfActive(("pictureAxisX" + at).c_str(), p.axisX);
-        program.setIfActive(("pictureAxisY" + at).c_str(), p.axisY);
-        program.setIfActive(("pictureSize" + at).c_str(), glm::vec2(p.width, p.height));
-    }
 }
 
 Lab makeLab() {

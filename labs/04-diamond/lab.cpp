@@ -41,32 +41,12 @@ bool isFaceted(const std::string& mesh) {
     return mesh != "sphere" && mesh != "coarse-sphere";
 }
 
-void setPictures(Program& program, const Scene& scene) {
-    program.setIfActive("pictureCount", int(std::min(scene.pictures.size(), size_t(kMostPictures))));
-    if (int(scene.pictures.size()) > kMostPictures)
-        throw Error(
-            where(scene.path, scene.pictures[kMostPictures].pos.line, scene.pictures[kMostPictures].pos.column) +
-            "lab 4 hangs at most " + std::to_string(kMostPictures) + " pictures");
-    for (size_t k = 0; k < scene.pictures.size(); ++k) {
-        const PictureDesc& p = scene.pictures[k];
-        std::string texture = "picture" + std::to_string(k);
-        if (p.texture != texture)
-            throw Error(where(scene.path, p.pos.line, p.pos.column) + "picture " + std::to_string(k + 1) +
-                        " shows texture '" + p.texture + "'; lab 4 reads picture " + std::to_string(k + 1) +
-                        " through the sampler '" + texture + "', so its [[texture]] must have that name");
-        std::string at = "[" + std::to_string(k) + "]";
-        program.setIfActive(("pictureOrigin" + at).c_str(), p.origin);
-        program.setIfActive(("pictureAxisX" + at).c_str(), p.axisX);
-        program.setIfActive(("pictureAxisY" + at).c_str(), p.axisY);
-        program.setIfActive(("pictureSize" + at).c_str(), glm::vec2(p.width, p.height));
-    }
-}
-
 void setUniforms(Program& program, const DrawState& d) {
     glm::mat4 world2model = glm::inverse(d.object.model2world);
     glm::vec3 eyeWorld(glm::inverse(d.world2eye)[3]);
     program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
-    setPictures(program, d.scene);
+    program.setIfActive("pictureCount", int(std::min(d.scene.pictures.size(), size_t(kMostPictures))));
+    setHungPictures(program, d.scene, "lab 4", kMostPictures);
     program.setIfActive("channelCount", 3);
     if (!isFaceted(d.object.mesh)) return;
     const auto& facets = facetsOf(d.object.mesh);
