@@ -19,6 +19,7 @@ find_package(glfw3 REQUIRED)
 find_package(glm REQUIRED)
 # Debian's OpenImageIO CMake config names a missing OpenCV include folder; its .pc file is clean.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # The tests need GoogleTest (the [test] part of framework/packages/*.txt); grading does not.

@@ -31,6 +31,20 @@ namespace texmap {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// The labs benchmarked (empty: all of them); --lab.
+static std::vector<std::string> chosenLabs;
+
+static bool chosen(const std::string& lab) {
+    return chosenLabs.empty() || std::find(chosenLabs.begin(), chosenLabs.end(), lab) != chosenLabs.end();
+}
+
+// `texmap grade`'s --lab options for the chosen labs.
+static std::string labArguments() {
+    std::string args;
+    for (const std::string& lab : chosenLabs) args += " --lab " + lab;
+    return args;
+}
+
 static double since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -52,6 +66,7 @@ static void coldCache(bool cold) {
 static double floorSeconds() {
     int fds[2];
     if (pipe(fds) != 0) return -1;
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
@@ -60,6 +75,7 @@ static double floorSeconds() {
             auto t0 = Clock::now();
             auto context = createHeadless();
             for (const TestPlan& plan : loadPlans(projectRoot())) {
+                if (!chosen(plan.lab)) continue;
                 const Lab& lab = findLab(plan.lab);
                 std::string dir = shaderDir(lab, true, "");
                 ProgramCache programs(lab.programFiles(dir));
@@ -110,7 +126,8 @@ static Submissions makeSubmissions(int failingCount) {
     fs::create_directories(s.root);
     std::vector<std::pair<const Lab*, Mistake>> all;
     for (const Lab& lab : allLabs())
-        for (Mistake& m : loadMistakes(lab)) all.emplace_back(&lab, std::move(m));
+        if (chosen(lab.id))
+            for (Mistake& m : loadMistakes(lab)) all.emplace_back(&lab, std::move(m));
     size_t stride = std::max<size_t>(1, all.size() / size_t(std::max(1, failingCount)));
     for (size_t i = 0; i < all.size() && int(s.failing.size()) < failingCount; i += stride) {
         fs::path dir = s.root / ("mistake-" + all[i].second.name);
@@ -126,6 +143,7 @@ static Submissions makeSubmissions(int failingCount) {
 static double gradeSeconds(const std::string& dir, int labsAtOnce) {
     GradeOptions o;
     o.labsAtOnce = labsAtOnce;
+    o.labs = chosenLabs;
     auto t0 = Clock::now();
     gradeSubmission(dir, o);
     return since(t0);
@@ -134,12 +152,13 @@ static double gradeSeconds(const std::string& dir, int labsAtOnce) {
 static void gradingTable(bool cold, int runs, const Submissions& subs, double floor) {
     coldCache(cold);
     const std::string solutions = projectRoot() + "/solutions";
-    if (!cold) gradeSeconds(solutions, 2), wholeProcess("grade --solution");  // fills the cache
+    const std::string grade = "grade --solution" + labArguments();
+    if (!cold) gradeSeconds(solutions, 2), wholeProcess(grade);  // fills the cache
     std::vector<double> side, one, whole;
     for (int i = 0; i < runs; ++i) {
         side.push_back(gradeSeconds(solutions, 2));
         one.push_back(gradeSeconds(solutions, 1));
-        whole.push_back(wholeProcess("grade --solution"));
+        whole.push_back(wholeProcess(grade));
     }
     std::vector<double> failing;
     for (const fs::path& dir : subs.failing) {
@@ -202,7 +221,10 @@ static void batchTable(int batch, const Submissions& subs) {
 static int benchGrade(int runs, int batch, int failing, bool batchOnly) {
     Submissions subs = makeSubmissions(failing);
     std::string labs;
-    for (const TestPlan& plan : loadPlans(projectRoot())) labs += (labs.empty() ? "" : ", ") + plan.lab;
+    for (const TestPlan& plan : loadPlans(projectRoot()))
+        if (chosen(plan.lab)) labs += (labs.empty() ? "" : ", ") + plan.lab;
+    if (labs.empty())
+        throw Error("bench-grade: no test plan for the labs asked for (--lab); texmap info lists the labs");
     std::printf("grading %s, this machine: %ld cores\n", labs.c_str(), sysconf(_SC_NPROCESSORS_ONLN));
     if (!batchOnly) {
         coldCache(true);
@@ -274,6 +296,7 @@ void addBenchVerbs(CLI::App& app, Verbs& verbs) {
     b->add_option("--batch", *batch, "Students in the class batch (0: none)")->check(CLI::Range(0, 1000));
     b->add_option("--failing", *failing, "Failing submissions, one known mistake each")->check(CLI::Range(0, 100));
     b->add_flag("--batch-only", *batchOnly, "Only the class batch");
+    b->add_option("--lab", chosenLabs, "Only this lab (repeatable; the class batch grades all labs)");
     verbs.add(b, [runs, batch, failing, batchOnly] { return benchGrade(*runs, *batch, *failing, *batchOnly); });
 
     auto frames = std::make_shared<int>(100), warmup = std::make_shared<int>(10);

@@ -55,13 +55,16 @@ static int render(const RenderOptions& o) {
     const Scene& scene = g.scene;
     const int step = g.step;
     auto context = createHeadless(parseBackend(o.backend));
+    // For the file written at the end (and any picture the scene reads), while
+    // the program compiles: after the context, as the loader opens its driver too.
+    startLoadingImageFiles();
     std::string dir = shaderDir(*lab, o.solution, o.shaders);
     checkStudentFiles(*lab, dir);
     ProgramCache programs(lab->programFiles(dir));
     GlCallLog calls;
     std::optional<RecordGlCalls> recording;
     if (o.traceGl) recording.emplace(calls);
-    OIIO::ImageBuf image = renderScene(scene, *lab, programs, step);  // in the scene's own format
+    Image image = renderScene(scene, *lab, programs, step);  // in the scene's own format
     recording.reset();
     long bad = scene.format == ColorFormat::RGBA32F ? countNonFinite(image) : 0;
     saveImage(image, o.out);
@@ -80,6 +83,7 @@ static int render(const RenderOptions& o) {
 static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
     int fds[2];
     if (pipe(fds) != 0) return false;
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);

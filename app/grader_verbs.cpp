@@ -134,17 +134,17 @@ struct CompareArgs {
 
 // Two images judged as an image test judges them (compare.h).
 static int compareVerb(const CompareArgs& a) {
-    OIIO::ImageBuf yours = loadImage(a.yours), expected = loadImage(a.expected);
+    Image yours = loadImage(a.yours), expected = loadImage(a.expected);
     ImageComparison c = compareImages(yours, expected, a.fail);
     if (c.sizeMismatch) {
-        std::printf("%s is %dx%d, %s is %dx%d: the sizes differ\n", a.yours.c_str(), yours.spec().width,
-                    yours.spec().height, a.expected.c_str(), expected.spec().width, expected.spec().height);
+        std::printf("%s is %dx%d, %s is %dx%d: the sizes differ\n", a.yours.c_str(), yours.width, yours.height,
+                    a.expected.c_str(), expected.width, expected.height);
         return 1;
     }
     bool ok = passes(c, a.failPercent, a.hardFail);
     float p[4] = {0, 0, 0, 1}, q[4] = {0, 0, 0, 1};
-    yours.getpixel(c.worstX, c.worstY, p, std::min(4, yours.nchannels()));
-    expected.getpixel(c.worstX, c.worstY, q, std::min(4, expected.nchannels()));
+    yours.get(c.worstX, c.worstY, p, std::min(4, yours.channels));
+    expected.get(c.worstX, c.worstY, q, std::min(4, expected.channels));
     std::printf("%s of pixels differ by more than %g; largest difference %.4f (hard limit %g)%s\n",
                 percentAgainstLimit(c.failedPercent(), a.failPercent).c_str(), a.fail, c.maxNeighbourhoodError,
                 a.hardFail, c.nonFinite ? format(", %ld NaN or infinite pixels", c.nonFinite).c_str() : "");

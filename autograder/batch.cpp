@@ -13,6 +13,7 @@
 #include "files.h"
 #include "formats.h"
 #include "functions.h"
+#include "image.h"
 #include "program.h"
 #include "report_html.h"
 #include "submission.h"
@@ -102,7 +103,8 @@ BatchSummary gradeAll(const BatchOptions& o) {
         if (e.is_directory() && !e.is_symlink()) students.push_back(e.path().filename().string());
     std::sort(students.begin(), students.end());
     std::string grader = graderKey();
-    prepareFunctionCases();  // once here, not once per student
+    startLoadingImageFiles();  // once here, inherited by every student's grader
+    prepareFunctionCases();    // once here, not once per student
     BatchSummary summary;
     std::map<pid_t, std::string> running;
     auto reap = [&](bool block) {
@@ -126,6 +128,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
         }
         while (int(running.size()) >= std::max(1, o.jobs)) reap(true);
         std::fflush(stdout), std::fflush(stderr);
+        finishLoadingImageFiles();  // no child inherits a half-opened loader
         pid_t pid = fork();
         if (pid == 0) {
             try {

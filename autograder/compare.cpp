@@ -1,7 +1,5 @@
 #include "compare.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -18,15 +16,7 @@ namespace {
 struct Pixels {
     int w = 0, h = 0;
     std::vector<float> v;
-    explicit Pixels(const OIIO::ImageBuf& image) : w(image.spec().width), h(image.spec().height) {
-        v.resize(size_t(w) * size_t(h) * 4);
-        OIIO::ImageBuf rgba = image;
-        if (image.nchannels() != 4) {
-            int order[4] = {0, 1, 2, -1};
-            float fill[4] = {0, 0, 0, 1};
-            rgba = OIIO::ImageBufAlgo::channels(image, 4, order, fill);
-        }
-        rgba.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT, v.data());
+    explicit Pixels(const Image& image) : w(image.width), h(image.height), v(toRGBA(image).pixels) {
         for (float& x : v)
             if (std::isfinite(x)) x = std::clamp(x, 0.0f, 1.0f);
     }
@@ -63,12 +53,11 @@ double bestNear(const Pixels& yours, const Pixels& low, const Pixels& high, int 
 
 }  // namespace
 
-ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, double fail) {
+ImageComparison compareImages(const Image& yours, const Image& golden, double fail) {
     return compareImages(yours, golden, golden, fail);
 }
 
-ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& low, const OIIO::ImageBuf& high,
-                              double fail) {
+ImageComparison compareImages(const Image& yours, const Image& low, const Image& high, double fail) {
     ImageComparison c;
     Pixels a(yours), b(low), h(high);
     if (a.w != b.w || a.h != b.h || h.w != b.w || h.h != b.h) {
@@ -106,13 +95,16 @@ bool passes(const ImageComparison& c, double failPercent, double hardFail) {
            c.maxNeighbourhoodError <= hardFail;
 }
 
-OIIO::ImageBuf differenceImage(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, float gain) {
-    OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(yours, golden);
-    d = OIIO::ImageBufAlgo::mul(d, gain);
-    d = OIIO::ImageBufAlgo::clamp(d, 0.0f, 1.0f);
-    int order[4] = {0, 1, 2, -1};
-    float fill[4] = {0, 0, 0, 1};
-    return OIIO::ImageBufAlgo::channels(d, 4, order, fill);
+Image differenceImage(const Image& yours, const Image& golden, float gain) {
+    Pixels a(yours), b(golden);
+    Image d(std::min(a.w, b.w), std::min(a.h, b.h), 4, true);
+    for (int y = 0; y < d.height; ++y)
+        for (int x = 0; x < d.width; ++x) {
+            float* q = d.at(x, y);
+            for (int c = 0; c < 3; ++c) q[c] = std::clamp(std::fabs(a.at(x, y)[c] - b.at(x, y)[c]) * gain, 0.0f, 1.0f);
+            q[3] = 1;
+        }
+    return d;
 }
 
 }  // namespace texmap

@@ -25,17 +25,16 @@ struct ImageComparison {
     double failedPercent() const { return pixels ? 100.0 * double(failed) / double(pixels) : 100.0; }
 };
 
-ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, double fail);
+ImageComparison compareImages(const Image& yours, const Image& golden, double fail);
 // Against a golden envelope: each channel may lie anywhere in [low, high]
 // (the solution rendered with lambda shifted both ways, graded.h).
-ImageComparison compareImages(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& low, const OIIO::ImageBuf& high,
-                              double fail);
+ImageComparison compareImages(const Image& yours, const Image& low, const Image& high, double fail);
 bool passes(const ImageComparison& c, double failPercent, double hardFail);
 // "0.12% (allowed: 0.10%)", with enough digits that a failing share never
 // prints equal to its limit.
 std::string percentAgainstLimit(double share, double limit);
 
 // |yours - golden| * gain, clamped, RGB: the report's difference image.
-OIIO::ImageBuf differenceImage(const OIIO::ImageBuf& yours, const OIIO::ImageBuf& golden, float gain);
+Image differenceImage(const Image& yours, const Image& golden, float gain);
 
 }  // namespace texmap

@@ -91,11 +91,11 @@ ExportSummary exportStudent(const std::string& outDir) {
 }
 
 // A figure with a hidden test's expected pixels would give that test away.
-static void refuseHiddenImage(const fs::path& png, const std::map<std::string, OIIO::ImageBuf>& hidden) {
+static void refuseHiddenImage(const fs::path& png, const std::map<std::string, Image>& hidden) {
     if (hidden.empty()) return;
-    OIIO::ImageBuf image = loadImage(png.string());
+    Image image = loadImage(png.string());
     for (const auto& [name, golden] : hidden) {
-        if (image.spec().width != golden.spec().width || image.spec().height != golden.spec().height) continue;
+        if (image.width != golden.width || image.height != golden.height) continue;
         ImageComparison c = compareImages(image, golden, 0.5 / 255);
         if (c.maxError <= 1.5 / 255)
             throw Error(where(png.string()) + "shows the expected image of a hidden test (" + name +
@@ -135,7 +135,7 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
                                             "out"};
     // Pages for instructors, and the scripts that render the figures from
     // the solutions: they would only fail in a student copy.
-    std::map<std::string, OIIO::ImageBuf> hiddenImages;  // golden file -> image
+    std::map<std::string, Image> hiddenImages;  // golden file -> image
     for (const auto& e : fs::recursive_directory_iterator(root / "autograder/golden"))
         if (e.is_regular_file() && e.path().string().find("/mistakes/") == std::string::npos &&
             hiddenGoldens.count(goldenOf(fs::relative(e.path(), root))))

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -60,7 +59,7 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
         for (const TestSpec& t : plan.tests) {
             if (t.kind == "image") {
                 GradedRender g = gradedRender(lab, t);
-                OIIO::ImageBuf image = renderGraded(g, lab, programs);
+                Image image = renderGraded(g, lab, programs);
                 GoldenImages golden = loadGolden(g);
                 if (passes(compareImages(image, golden.low, golden.high, t.fail), t.failPercent, t.hardFail)) continue;
                 saveImage(image, mistakeImagePath(lab.id, m.name, t));
@@ -87,15 +86,16 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
 // Per channel the smallest and the largest of the golden and the solution's
 // renders with lambda shifted (graded.h); written only where a shift changes
 // a pixel at 8 bits.
-static void writeEnvelope(const GradedRender& g, const Lab& lab, ProgramCache& programs, const OIIO::ImageBuf& golden) {
-    OIIO::ImageBuf low = golden, high = golden;
+static void writeEnvelope(const GradedRender& g, const Lab& lab, ProgramCache& programs, const Image& golden) {
+    Image low = golden, high = golden;
     for (float shift : kLodEnvelopeShifts) {
-        OIIO::ImageBuf shifted = renderGraded(g, lab, programs, shift);
-        low = OIIO::ImageBufAlgo::min(low, shifted);
-        high = OIIO::ImageBufAlgo::max(high, shifted);
+        Image shifted = renderGraded(g, lab, programs, shift);
+        for (size_t i = 0; i < low.pixels.size(); ++i) {
+            low.pixels[i] = std::min(low.pixels[i], shifted.pixels[i]);
+            high.pixels[i] = std::max(high.pixels[i], shifted.pixels[i]);
+        }
     }
-    OIIO::ImageBufAlgo::CompareResults spread = OIIO::ImageBufAlgo::compare(low, high, 0.5f / 255, 1.0f);
-    if (spread.nfail == 0) return;
+    if (largestDifference(low, high) <= 0.5 / 255) return;
     saveImage(low, envelopePath(lab.id, g.test, "low"));
     saveImage(high, envelopePath(lab.id, g.test, "high"));
 }
@@ -116,7 +116,7 @@ int makeGoldens(const std::string& backend, const std::vector<std::string>& labs
         for (const TestSpec& t : plan.tests) {
             if (t.kind != "image") continue;
             GradedRender g = gradedRender(lab, t);
-            OIIO::ImageBuf image = renderGraded(g, lab, programs);  // the grader's own path: float, 8 bits on saving
+            Image image = renderGraded(g, lab, programs);  // the grader's own path: float, 8 bits on saving
             if (long bad = countNonFinite(image))
                 throw Error(where(g.scenePath) + "the solution renders " + std::to_string(bad) + " NaN/Inf pixels");
             saveImage(image, g.goldenPath);

@@ -74,7 +74,7 @@ std::string goldenFor(const Lab& lab, const std::string& scene, int step) {
     return g.graded() && g.step == step ? g.goldenPath : "";
 }
 
-OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift) {
+Image renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift) {
     Scene scene = g.scene;
     scene.format = g.format;
     for (TextureDesc& t : scene.textures) t.sampler.lodBias += lodShift;

@@ -4,10 +4,9 @@
 // strictly it is compared. `render`, `run`, `goldens`, the grader and the
 // benchmarks all ask here.
 #pragma once
-#include <OpenImageIO/imagebuf.h>
-
 #include <string>
 
+#include "image.h"
 #include "lab.h"
 #include "plan.h"
 #include "program.h"
@@ -42,7 +41,7 @@ std::string goldenPath(const std::string& lab, const TestSpec& test);
 // differs from llvmpipe's by up to 0.1 still lands inside it.
 inline constexpr float kLodEnvelopeShifts[] = {-0.1f, -0.05f, 0.05f, 0.1f};
 struct GoldenImages {
-    OIIO::ImageBuf image, low, high;  // low and high are the image itself where no shift changes a pixel
+    Image image, low, high;  // low and high are the image itself where no shift changes a pixel
 };
 // golden/<lab>/lod/<scene>[@step]-low.png and -high.png; `side` is "low" or "high".
 std::string envelopePath(const std::string& lab, const TestSpec& test, const std::string& side);
@@ -51,6 +50,6 @@ GoldenImages loadGolden(const GradedRender& g);
 // Renders in the grader's format; `lodShift` is added to every texture's
 // LOD bias (the hardware's lambda and the lab's own alike), to check that a
 // grade does not hang on one renderer's LOD rounding.
-OIIO::ImageBuf renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift = 0);
+Image renderGraded(const GradedRender& g, const Lab& lab, ProgramCache& programs, float lodShift = 0);
 
 }  // namespace texmap

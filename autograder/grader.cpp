@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "error.h"
+#include "image.h"
 #include "submission.h"
 
 namespace texmap {
@@ -102,6 +103,7 @@ std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, co
     int fds[2];
     if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
     std::fflush(stdout), std::fflush(stderr);
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid < 0) throw Error("cannot start a grading worker");
     if (pid == 0) {
@@ -276,6 +278,9 @@ GradeResult gradeFromJson(const nlohmann::json& j) {
 
 GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options) {
     auto t0 = Clock::now();
+    // Opened once here, while the plans and files are read, and inherited by
+    // every worker: each image worker opening it again would pay each time.
+    startLoadingImageFiles();
     std::vector<TestPlan> plans = loadPlans(projectRoot());
     std::vector<const Lab*> labs;
     std::vector<const TestPlan*> chosen;

@@ -59,6 +59,11 @@ class Worker {
             send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});
             _exit(2);
         }
+        // Image tests read goldens: open OpenImageIO while the first program
+        // compiles (after the context, whose driver the loader opens too). A
+        // worker of function tests never opens it.
+        for (size_t i = from; i < to; ++i)
+            if (plan_.tests[i].kind == "image") startLoadingImageFiles();
         try {
             nlohmann::json manifest = nlohmann::json::parse(readTextFile(manifestPath(lab_.id), 16 << 20));
             findings_ = checkSource(lab_, plan_, shaderDir_, manifest.value("stubs", nlohmann::json::object()));
@@ -168,8 +173,8 @@ class Worker {
         if (!fs::is_regular_file(g.goldenPath))
             return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
         GoldenImages goldens = loadGolden(g);
-        const OIIO::ImageBuf& golden = goldens.image;
-        OIIO::ImageBuf yours = renderGraded(g, lab_, *programs_, options_.lodShift);
+        const Image& golden = goldens.image;
+        Image yours = renderGraded(g, lab_, *programs_, options_.lodShift);
         ImageComparison c = compareImages(yours, goldens.low, goldens.high, s.fail);
         bool ok = passes(c, s.failPercent, s.hardFail);
         TestResult r = result(s, ok ? Verdict::Pass : Verdict::Fail, "");
@@ -200,8 +205,8 @@ class Worker {
             out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
         if (ok) return r;
         float mine[4], want[4];
-        yours.getpixel(c.worstX, c.worstY, mine);
-        golden.getpixel(c.worstX, c.worstY, want);
+        yours.get(c.worstX, c.worstY, mine, 4);
+        golden.get(c.worstX, c.worstY, want, 4);
         out += "\n  worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
                format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " +
                format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
@@ -222,8 +227,7 @@ class Worker {
 
     // The mistake whose recorded image yours matches, and matches better
     // than the golden; empty if none.
-    std::string matchImageMistake(const OIIO::ImageBuf& yours, const ImageComparison& againstGolden,
-                                  const TestSpec& s) {
+    std::string matchImageMistake(const Image& yours, const ImageComparison& againstGolden, const TestSpec& s) {
         std::string best;
         double bestMean = againstGolden.meanError;
         for (auto& [name, sig] : signatures_.items()) {

@@ -7,8 +7,20 @@ target_include_directories(texmap_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(texmap_framework PRIVATE ${TEXMAP_WARNINGS})
 target_compile_definitions(texmap_framework PUBLIC
   TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLM_FORCE_SILENT_WARNINGS)
-target_link_libraries(texmap_framework PUBLIC glad glm::glm PkgConfig::OIIO
-  PRIVATE glfw PkgConfig::TOMLPP PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(texmap_framework PUBLIC glad glm::glm
+  PRIVATE glfw PkgConfig::TOMLPP PkgConfig::IMGUI ${CMAKE_DL_LIBS} Threads::Threads)
+
+# OpenImageIO, in a module of its own that image.cpp opens at first use
+# (image.h says why). It sits beside the texmap program; the test programs,
+# in other folders, find it by the path built in here.
+add_library(texmap_image_module MODULE image_module.cpp)
+target_compile_options(texmap_image_module PRIVATE ${TEXMAP_WARNINGS})
+target_link_libraries(texmap_image_module PRIVATE PkgConfig::OIIO)
+set_target_properties(texmap_image_module PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(texmap_framework PRIVATE
+  TEXMAP_IMAGE_MODULE="$<TARGET_FILE:texmap_image_module>"
+  TEXMAP_IMAGE_MODULE_NAME="$<TARGET_FILE_NAME:texmap_image_module>")
+add_dependencies(texmap_framework texmap_image_module)
 
 if(TEXMAP_HAVE_TESTS)
   add_subdirectory(tests)

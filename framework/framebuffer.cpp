@@ -1,7 +1,5 @@
 #include "framebuffer.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <cstdio>
 #include <utility>
 #include <vector>
@@ -78,18 +76,22 @@ void Framebuffer::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
-static OIIO::ImageBuf readBound(int width, int height, bool isFloat) {
-    OIIO::ImageSpec spec(width, height, 4, isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    std::vector<unsigned char> pixels(spec.image_bytes());
+static Image readBound(int width, int height, bool isFloat) {
+    Image image(width, height, 4, isFloat);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, isFloat ? GL_FLOAT : GL_UNSIGNED_BYTE, pixels.data());
+    if (isFloat) {
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+    } else {
+        std::vector<unsigned char> bytes(image.pixels.size());
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+        for (size_t i = 0; i < bytes.size(); ++i) image.pixels[i] = unorm8ToFloat(bytes[i]);
+    }
     TEXMAP_GL_CHECK();
     // glReadPixels starts at the bottom row; image files start at the top.
-    OIIO::ImageBuf bottomUp(spec, pixels.data());
-    return OIIO::ImageBufAlgo::flip(bottomUp);
+    return flipRows(image);
 }
 
-OIIO::ImageBuf Framebuffer::read() const {
+Image Framebuffer::read() const {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     return readBound(width_, height_, format_ == ColorFormat::RGBA32F);
 }
@@ -101,7 +103,7 @@ void Framebuffer::blitTo(GLuint target) const {
     glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
-OIIO::ImageBuf readPixels(int width, int height) {
+Image readPixels(int width, int height) {
     return readBound(width, height, false);
 }
 

@@ -24,7 +24,7 @@ class Framebuffer {
     void bind() const;
     // glReadPixels of the colour attachment; rows flipped so row 0 is the top.
     // Leaves this framebuffer bound.
-    OIIO::ImageBuf read() const;
+    Image read() const;
     // Copies the colour pixels 1:1 into framebuffer `target` (0: a window's
     // back buffer) at its lower-left corner, and leaves `target` bound. The
     // window shows exactly the pixels the headless path reads.
@@ -46,6 +46,6 @@ class Framebuffer {
 
 // Reads the currently bound read framebuffer (a window's back buffer, say)
 // as RGBA8 with the top row first.
-OIIO::ImageBuf readPixels(int width, int height);
+Image readPixels(int width, int height);
 
 }  // namespace texmap

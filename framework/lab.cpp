@@ -35,13 +35,12 @@ const Lab& findLab(const std::string& id) {
     throw Error("no lab '" + id + "' (labs:" + known + ")");
 }
 
-double placeholderShare(const OIIO::ImageBuf& image) {
+double placeholderShare(const Image& image) {
     long magenta = 0, all = 0;
     float p[4] = {0, 0, 0, 1};
-    // getpixel converts from any pixel type, so RGBA8 and float targets alike.
-    for (int y = 0; y < image.spec().height; ++y)
-        for (int x = 0; x < image.spec().width; ++x, ++all) {
-            image.getpixel(x, y, p, 4);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x, ++all) {
+            image.get(x, y, p, 4);
             if (p[0] > 0.9f && p[1] < 0.1f && p[2] > 0.9f) magenta++;
         }
     return all ? double(magenta) / double(all) : 0;

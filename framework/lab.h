@@ -112,7 +112,7 @@ const Lab& findLab(const std::string& id);  // also accepts "01" or "filters"; t
 
 // Share of pixels in `image` that show the TODO placeholder (magenta, the
 // TODO_COLOR of every lab's common.glsl): unfinished work, not a wrong answer.
-double placeholderShare(const OIIO::ImageBuf& image);
+double placeholderShare(const Image& image);
 
 // The repository root: $TEXMAP_ROOT, else the source tree this was built from.
 std::string projectRoot();

@@ -4,17 +4,13 @@
 
 namespace texmap {
 
-static OIIO::ImageBuf blank(int w, int h, OIIO::TypeDesc type) {
-    return OIIO::ImageBuf(OIIO::ImageSpec(w, h, 4, type));
-}
-
-OIIO::ImageBuf makeCheckerboard(int width, int height, int cells) {
-    OIIO::ImageBuf image = blank(width, height, OIIO::TypeDesc::UINT8);
+Image makeCheckerboard(int width, int height, int cells) {
+    Image image(width, height, 4, false);
     const float dark[4] = {0.1f, 0.1f, 0.12f, 1}, light[4] = {0.95f, 0.9f, 0.8f, 1};
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             bool odd = ((x * cells / width) + (y * cells / height)) % 2;
-            image.setpixel(x, y, odd ? dark : light);
+            image.set(x, y, odd ? dark : light);
         }
     return image;
 }
@@ -28,8 +24,8 @@ static bool inLetterF(int x, int y, int c) {
     return box(0.3f, 0.2f, 0.42f, 0.8f) || box(0.3f, 0.2f, 0.75f, 0.32f) || box(0.3f, 0.45f, 0.62f, 0.57f);
 }
 
-OIIO::ImageBuf makeUvGrid(int width, int height, int cells) {
-    OIIO::ImageBuf image = blank(width, height, OIIO::TypeDesc::UINT8);
+Image makeUvGrid(int width, int height, int cells) {
+    Image image(width, height, 4, false);
     const int cw = std::max(1, width / cells), ch = std::max(1, height / cells);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
@@ -38,19 +34,19 @@ OIIO::ImageBuf makeUvGrid(int width, int height, int cells) {
             bool line = x % cw == 0 || y % ch == 0;
             if (line) p[0] = p[1] = p[2] = 1;
             if (inLetterF(x % cw, y % ch, std::min(cw, ch))) p[0] = p[1] = p[2] = 0.05f;
-            image.setpixel(x, y, p);
+            image.set(x, y, p);
         }
     return image;
 }
 
-std::vector<OIIO::ImageBuf> makeTexelCodeLevels(int width, int height) {
-    std::vector<OIIO::ImageBuf> levels;
+std::vector<Image> makeTexelCodeLevels(int width, int height) {
+    std::vector<Image> levels;
     for (int level = 0;; ++level) {
-        OIIO::ImageBuf image = blank(width, height, OIIO::TypeDesc::FLOAT);
+        Image image(width, height, 4, true);
         for (int j = 0; j < height; ++j)
             for (int i = 0; i < width; ++i) {
                 float p[4] = {(i + 0.5f) / width, (j + 0.5f) / height, level / 16.0f, 1};
-                image.setpixel(i, j, p);
+                image.set(i, j, p);
             }
         levels.push_back(std::move(image));
         if (width == 1 && height == 1) break;

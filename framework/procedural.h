@@ -11,12 +11,12 @@
 
 namespace texmap {
 
-OIIO::ImageBuf makeCheckerboard(int width, int height, int cells);
-OIIO::ImageBuf makeUvGrid(int width, int height, int cells = 8);
+Image makeCheckerboard(int width, int height, int cells);
+Image makeUvGrid(int width, int height, int cells = 8);
 
 // Level L of a texel-code chain, float RGBA: R = (i + 0.5) / width_L,
 // G = (j + 0.5) / height_L, B = L / 16, A = 1, with (i, j) the texel in GL's
 // convention (j = 0 is the first row uploaded). Upload with ImageRows::AsStored.
-std::vector<OIIO::ImageBuf> makeTexelCodeLevels(int width, int height);
+std::vector<Image> makeTexelCodeLevels(int width, int height);
 
 }  // namespace texmap

@@ -10,7 +10,7 @@
 
 namespace texmap {
 
-OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& d) {
+Image loadTextureImage(const Scene& scene, const TextureDesc& d) {
     try {
         if (d.procedural == "checker") return makeCheckerboard(d.width, d.height, d.cells);
         if (d.procedural == "uvgrid") return makeUvGrid(d.width, d.height, d.cells);
@@ -26,7 +26,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
         const TextureDesc& d = *scene.texture(name);
         Texture t;
         if (!d.cube.empty()) {
-            std::vector<OIIO::ImageBuf> faces;
+            std::vector<Image> faces;
             for (const std::string& face : d.cube) faces.push_back(loadTextureImage(scene, *scene.texture(face)));
             try {
                 t = createCubeMap(faces, d.sampler);
@@ -174,7 +174,7 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
     TEXMAP_GL_CHECK();
 }
 
-OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step, RenderStats* stats) {
+Image renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step, RenderStats* stats) {
     SceneRenderer renderer(scene, lab);
     Framebuffer target(scene.width, scene.height, scene.format, scene.depth);
     target.bind();

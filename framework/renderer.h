@@ -70,7 +70,7 @@ class SceneRenderer {
 
 // The image of a file or checker/uvgrid texture, as the renderer uploads it;
 // a bad file is reported at the [[texture]] that names it.
-OIIO::ImageBuf loadTextureImage(const Scene& scene, const TextureDesc& texture);
+Image loadTextureImage(const Scene& scene, const TextureDesc& texture);
 
 // What SceneRenderer::defines(step) gives for this scene before anything
 // changes it, without loading an image or making a GL object.
@@ -78,7 +78,6 @@ std::string sceneDefines(const Scene& scene, const Lab& lab, int step);
 
 // The image a scene renders to, headlessly, top row first: RGBA8, or RGBA32F
 // when the scene asks for a float target. Needs a current context.
-OIIO::ImageBuf renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,
-                           RenderStats* stats = nullptr);
+Image renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step, RenderStats* stats = nullptr);
 
 }  // namespace texmap

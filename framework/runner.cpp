@@ -95,6 +95,19 @@ struct Runner {
         : options(o), lab(l), window(WindowOptions{1280, 720, "Texmap Labs: " + l.id, true}) {
         scenes = sceneFiles(lab);
         if (scenes.empty()) throw Error(lab.folder() + "/scenes: the lab has no scenes");
+        // A lab with pictures in files opens OpenImageIO while the programs
+        // compile (after the window: the loader opens its driver too). One of
+        // procedural textures opens it only for a screenshot.
+        for (const std::string& path : scenes) {
+            try {
+                Scene scene = loadScene(path);
+                if (std::any_of(scene.textures.begin(), scene.textures.end(),
+                                [](const TextureDesc& t) { return !t.file.empty(); }))
+                    startLoadingImageFiles();
+            } catch (const Error&) {
+                // Reported when the scene is shown.
+            }
+        }
         const std::string first = o.scene.empty() ? lab.firstScene : o.scene;
         if (!first.empty()) {
             auto it = std::find_if(scenes.begin(), scenes.end(),
@@ -232,15 +245,8 @@ struct Runner {
     void screenshot(int width, int height) {
         std::string base = options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" + std::to_string(step);
         saveImage(image->read(), base + ".png");
-        OIIO::ImageBuf shot(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
-        std::vector<unsigned char> rows(size_t(width) * size_t(height) * 4);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-        for (int y = 0; y < height; ++y)  // GL's rows run bottom up
-            shot.set_pixels(OIIO::ROI(0, width, y, y + 1, 0, 1, 0, 4), OIIO::TypeDesc::UINT8,
-                            &rows[size_t(height - 1 - y) * size_t(width) * 4]);
-        saveImage(shot, base + "-window.png");
+        saveImage(readPixels(width, height), base + "-window.png");
         std::printf("screenshot: %s.png (and -window.png)\n", base.c_str());
     }
 

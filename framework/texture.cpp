@@ -1,9 +1,8 @@
 #include "texture.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -38,31 +37,30 @@ Texture& Texture::operator=(Texture&& o) noexcept {
     return *this;
 }
 
-// Any channel count in, RGBA out: grey is copied to R, G and B, a missing
-// alpha becomes 1.
-static OIIO::ImageBuf toRGBA(const OIIO::ImageBuf& image) {
-    const int n = image.nchannels();
-    int order[4] = {0, n >= 3 ? 1 : 0, n >= 3 ? 2 : 0, n == 4 ? 3 : (n == 2 ? 1 : -1)};
-    float fill[4] = {0, 0, 0, 1};
-    return OIIO::ImageBufAlgo::channels(image, 4, order, fill);
+// What glTexImage2D is given: the floats themselves, or 8-bit values.
+static std::vector<unsigned char> bytesOf(const Image& rgba) {
+    if (rgba.isFloat) {
+        std::vector<unsigned char> bytes(rgba.pixels.size() * sizeof(float));
+        std::memcpy(bytes.data(), rgba.pixels.data(), bytes.size());
+        return bytes;
+    }
+    std::vector<unsigned char> bytes(rgba.pixels.size());
+    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = floatToUnorm8(rgba.pixels[i]);
+    return bytes;
 }
 
-Texture createTexture(const OIIO::ImageBuf& image, ImageRows rows, const Sampler& sampler) {
-    return createTexture(std::vector<OIIO::ImageBuf>{image}, rows, sampler);
+Texture createTexture(const Image& image, ImageRows rows, const Sampler& sampler) {
+    return createTexture(std::vector<Image>{image}, rows, sampler);
 }
 
-Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows, const Sampler& sampler) {
-    const OIIO::ImageSpec& spec = levels.at(0).spec();
-    Texture texture(spec.width, spec.height);
-    texture.isFloat_ = spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT;
-    const OIIO::TypeDesc type = texture.isFloat_ ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+Texture createTexture(const std::vector<Image>& levels, ImageRows rows, const Sampler& sampler) {
+    Texture texture(levels.at(0).width, levels.at(0).height);
+    texture.isFloat_ = levels[0].isFloat;
     for (size_t level = 0; level < levels.size(); ++level) {
-        OIIO::ImageBuf rgba = toRGBA(levels[level]);
-        if (rows == ImageRows::FlipToGL) rgba = OIIO::ImageBufAlgo::flip(rgba);
-        const int w = rgba.spec().width, h = rgba.spec().height;
-        std::vector<unsigned char> pixels(size_t(w) * h * 4 * type.size());
-        rgba.get_pixels(OIIO::ROI::All(), type, pixels.data());
-        uploadTexels(GLint(level), texture.isFloat_, w, h, pixels.data());
+        Image rgba = toRGBA(levels[level]);
+        if (rows == ImageRows::FlipToGL) rgba = flipRows(rgba);
+        rgba.isFloat = texture.isFloat_;  // every level in level 0's format
+        uploadTexels(GLint(level), texture.isFloat_, rgba.width, rgba.height, bytesOf(rgba).data());
     }
     texture.levels_ = int(levels.size());
     // The levels that exist and no more, so the texture is complete under any
@@ -75,24 +73,24 @@ Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows,
 
 // The cube map's own calls, here rather than in lecture_calls.cpp: the
 // lecture's section 1.1 has no cube maps; lab 3 shows what one is.
-Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& sampler) {
+Texture createCubeMap(const std::vector<Image>& faces, const Sampler& sampler) {
     if (faces.size() != 6) throw Error("a cube map needs six faces");
-    const int size = faces[0].spec().width;
+    const int size = faces[0].width;
     static const char* const kFaces[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
     for (size_t k = 0; k < 6; ++k)
-        if (faces[k].spec().width != size || faces[k].spec().height != size)
+        if (faces[k].width != size || faces[k].height != size)
             throw Error(std::string("a cube map's six faces must be square and of one size: face ") + kFaces[k] +
-                        " is " + std::to_string(faces[k].spec().width) + "x" + std::to_string(faces[k].spec().height) +
-                        ", face +x " + std::to_string(size) + "x" + std::to_string(faces[0].spec().height));
+                        " is " + std::to_string(faces[k].width) + "x" + std::to_string(faces[k].height) + ", face +x " +
+                        std::to_string(size) + "x" + std::to_string(faces[0].height));
     Texture texture;
     texture.target_ = GL_TEXTURE_CUBE_MAP, texture.width_ = texture.height_ = size, texture.levels_ = 1;
     glGenTextures(1, &texture.id_);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture.id_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (GLenum face = 0; face < 6; ++face) {
-        OIIO::ImageBuf rgba = toRGBA(faces[face]);
-        std::vector<unsigned char> pixels(size_t(size) * size * 4);
-        rgba.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, pixels.data());
+        Image rgba = toRGBA(faces[face]);
+        rgba.isFloat = false;  // RGBA8 faces
+        std::vector<unsigned char> pixels = bytesOf(rgba);
         glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      pixels.data());
     }

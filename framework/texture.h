@@ -50,8 +50,8 @@ class Texture {
     GLenum target() const { return target_; }  // GL_TEXTURE_2D, or GL_TEXTURE_CUBE_MAP
 
   private:
-    friend Texture createTexture(const std::vector<OIIO::ImageBuf>&, ImageRows, const Sampler&);
-    friend Texture createCubeMap(const std::vector<OIIO::ImageBuf>&, const Sampler&);
+    friend Texture createTexture(const std::vector<Image>&, ImageRows, const Sampler&);
+    friend Texture createCubeMap(const std::vector<Image>&, const Sampler&);
     friend void applySampler(Texture&, const Sampler&);
     GLuint id_ = 0;
     int width_ = 0, height_ = 0, levels_ = 0;
@@ -62,18 +62,18 @@ class Texture {
 // Uploads `image` as level 0 (RGBA8, or RGBA32F for half and float images),
 // then applies `sampler`. Leaves the texture bound to GL_TEXTURE_2D on the
 // active unit.
-Texture createTexture(const OIIO::ImageBuf& image, ImageRows rows, const Sampler& sampler);
+Texture createTexture(const Image& image, ImageRows rows, const Sampler& sampler);
 // Same, with the whole mip chain given (levels[0] is the full size, each next
 // one half as large, rounded down, to 1x1): for test textures whose levels
 // must differ from what glGenerateMipmap would average.
-Texture createTexture(const std::vector<OIIO::ImageBuf>& levels, ImageRows rows, const Sampler& sampler);
+Texture createTexture(const std::vector<Image>& levels, ImageRows rows, const Sampler& sampler);
 // A cube map from six square images of one size, in GL's face order +X, -X,
 // +Y, -Y, +Z, -Z, each image's row 0 at t = 0 of its face (the spec's
 // table of which direction reads which face at which s and t is in
 // docs/labs/03-mirror.md). Filters and wraps from `sampler` (all three wraps
 // the same as wrap_s); a mipmapped min filter builds the chain. Leaves it
 // bound to GL_TEXTURE_CUBE_MAP on the active unit.
-Texture createCubeMap(const std::vector<OIIO::ImageBuf>& faces, const Sampler& sampler);
+Texture createCubeMap(const std::vector<Image>& faces, const Sampler& sampler);
 // glTexParameter for every field of `sampler`; builds the mip chain the
 // first time a mipmapped min filter asks for it (without it the texture is
 // incomplete and samples black). Leaves the texture bound.

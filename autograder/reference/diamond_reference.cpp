@@ -124,8 +124,8 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     if (step == 6) renderer.params()["diffGain"] = 1;
     const int w = scene.width, h = scene.height;
     ReferenceRenders rendered = renderForReference(renderer, programs, scene, step);
-    const OIIO::ImageBuf &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
-                         &shownFloat = rendered.shownFloat;
+    const Image &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
+                &shownFloat = rendered.shownFloat;
 
     const ObjectDesc& object = scene.objects[0];
     dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
@@ -146,11 +146,11 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     float pv[4], nv[4], got[4], gotFloat[4];
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-            position.getpixel(i, j, pv, 4);
+            position.get(i, j, pv, 4);
             if (pv[3] != 2.0f) continue;  // the background
-            normal.getpixel(i, j, nv, 4);
-            shown.getpixel(i, j, got, 4);
-            shownFloat.getpixel(i, j, gotFloat, 4);
+            normal.get(i, j, nv, 4);
+            shown.get(i, j, got, 4);
+            shownFloat.get(i, j, gotFloat, 4);
             for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
             dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2])), v = unit(eye - p);
             const double c = glm::dot(n, v);

@@ -32,19 +32,19 @@ Texels texelsOf(const Scene& scene, const std::string& name) {
         d.sampler.magFilter != GL_LINEAR || d.sampler.wrapS != GL_CLAMP_TO_EDGE || d.sampler.wrapT != GL_CLAMP_TO_EDGE)
         throw Error(where(scene.path, d.pos.line) +
                     "the reference reads pictures as LINEAR, CLAMP_TO_EDGE, flip = false");
-    OIIO::ImageBuf image = loadTextureImage(scene, d);
-    const OIIO::ImageSpec& spec = image.spec();
+    Image image = loadTextureImage(scene, d);
+    const int channels = image.channels;
     Texels t;
-    t.width = spec.width, t.height = spec.height;
-    std::vector<float> px(size_t(spec.nchannels));
-    for (int j = 0; j < spec.height; ++j)
-        for (int i = 0; i < spec.width; ++i) {
-            image.getpixel(i, j, px.data(), spec.nchannels);
+    t.width = image.width, t.height = image.height;
+    std::vector<float> px(static_cast<size_t>(channels));
+    for (int j = 0; j < image.height; ++j)
+        for (int i = 0; i < image.width; ++i) {
+            image.get(i, j, px.data(), channels);
             auto unorm8 = [](float f) { return std::round(std::clamp(double(f), 0.0, 1.0) * 255) / 255; };
             dvec4 c(0, 0, 0, 1);
             for (int k = 0; k < 4; ++k)
-                if (k < spec.nchannels) c[k] = unorm8(px[size_t(k)]);
-            if (spec.nchannels < 3) c.g = c.b = c.r;  // grey, as the upload copies it
+                if (k < channels) c[k] = unorm8(px[size_t(k)]);
+            if (channels < 3) c.g = c.b = c.r;  // grey, as the upload copies it
             t.texel.push_back(c);
         }
     return t;

@@ -52,7 +52,7 @@ class SceneRenderer;
 // points and normals (float G-buffers, alpha 2 where covered) and the
 // shaded image as 8 bits and as float.
 struct ReferenceRenders {
-    OIIO::ImageBuf position, normal, shown, shownFloat;
+    Image position, normal, shown, shownFloat;
 };
 ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step);
 

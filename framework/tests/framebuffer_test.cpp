@@ -24,8 +24,8 @@ TEST(Framebuffer, CountsPlantedNaNAndInfPixelsOnFloatReadback) {
     p.use();
     p.set("zero", 0.0f);
     test::drawFullScreenSquare();
-    OIIO::ImageBuf image = target.read();
-    EXPECT_EQ(image.spec().format, OIIO::TypeDesc::FLOAT);
+    Image image = target.read();
+    EXPECT_TRUE(image.isFloat);
     EXPECT_EQ(countNonFinite(image), 7);
 }
 
@@ -42,11 +42,11 @@ TEST(Framebuffer, ReadReturnsTheTopRowFirst) {
     glClearColor(1, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    OIIO::ImageBuf image = target.read();
+    Image image = target.read();
     float p[4];
-    image.getpixel(2, 0, p);
+    image.get(2, 0, p, 4);
     EXPECT_EQ(p[0], 1.0f);
-    image.getpixel(2, 3, p);
+    image.get(2, 3, p, 4);
     EXPECT_EQ(p[2], 1.0f);
 }
 

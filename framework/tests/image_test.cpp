@@ -15,9 +15,11 @@ TEST(Image, SavesAtomicallyAndLoadsBack) {
     test::TempDir dir;
     std::string path = dir.path + "/sub/grid.png";
     saveImage(makeUvGrid(32, 16), path);
-    OIIO::ImageBuf back = loadImage(path);
-    EXPECT_EQ(back.spec().width, 32);
-    EXPECT_EQ(back.spec().height, 16);
+    Image back = loadImage(path);
+    EXPECT_EQ(back.width, 32);
+    EXPECT_EQ(back.height, 16);
+    EXPECT_FALSE(back.isFloat);
+    EXPECT_EQ(largestDifference(back, makeUvGrid(32, 16)), 0.0) << "an 8-bit image comes back to the bit";
     // Nothing but the image itself is left in the folder.
     int files = 0;
     for (auto& e : std::filesystem::directory_iterator(dir.path + "/sub")) files++, (void)e;
@@ -60,9 +62,9 @@ TEST(Image, FailedWriteLeavesNothingBehind) {
 }
 
 TEST(Image, CountsNonFinitePixels) {
-    OIIO::ImageBuf image(OIIO::ImageSpec(3, 1, 4, OIIO::TypeDesc::FLOAT));
+    Image image(3, 1, 4, true);
     const float ok[4] = {0, 0, 0, 1}, nan[4] = {0, NAN, 0, 1}, inf[4] = {0, 0, 0, INFINITY};
-    image.setpixel(0, 0, ok), image.setpixel(1, 0, nan), image.setpixel(2, 0, inf);
+    image.set(0, 0, ok), image.set(1, 0, nan), image.set(2, 0, inf);
     EXPECT_EQ(countNonFinite(image), 2);
 }
 

@@ -3,7 +3,11 @@
 #include "renderer.h"
 
 #include <gtest/gtest.h>
+#ifdef __linux__
+#include <link.h>
+#endif
 
+#include <cstring>
 #include <filesystem>
 
 #include "context.h"
@@ -35,6 +39,41 @@ TEST(Renderer, CreatesOnlyWhatTheSceneNeeds) {
     renderScene(loadScene(faces.scenePath("seam")), faces, sphere, 4, &s);
     EXPECT_TRUE(s.depth);
 }
+
+#ifdef __linux__
+// Whether a library whose file name holds `name` is mapped into this process
+// (dl_iterate_phdr: Linux).
+bool mapped(const char* name) {
+    struct Search {
+        const char* name;
+        bool found;
+    } search{name, false};
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void* data) {
+            auto* s = static_cast<Search*>(data);
+            if (info->dlpi_name && std::strstr(info->dlpi_name, s->name)) s->found = true;
+            return 0;
+        },
+        &search);
+    return search.found;
+}
+
+// Drawing a procedural scene touches no image file, so OpenImageIO's 260
+// libraries stay out of the process until a file is written.
+TEST(Renderer, AProcessThatOnlyDrawsNeverOpensOpenImageIO) {
+    ASSERT_FALSE(mapped("libOpenImageIO")) << "the test program itself must not link it";
+    auto context = createHeadless();
+    const Lab& lab = findLab("01-filters");
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
+    Image image = renderScene(loadScene(lab.scenePath("plane")), lab, programs, 5);
+    EXPECT_FALSE(imageFilesLoaded());
+    EXPECT_FALSE(mapped("libOpenImageIO"));
+    test::TempDir dir;
+    saveImage(image, dir.path + "/plane.png");
+    EXPECT_TRUE(mapped("libOpenImageIO")) << "saving opens it";
+    EXPECT_EQ(largestDifference(loadImage(dir.path + "/plane.png"), image), 0.0);
+}
+#endif
 
 // The grader picks a worker's first program from the scene file alone; it
 // must be the program the renderer then asks for.

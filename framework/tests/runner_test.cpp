@@ -2,7 +2,6 @@
 // lecture step, and each screenshot equals the headless render of that step.
 #include "runner.h"
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -67,10 +66,9 @@ void stepThroughEveryStep(const std::string& labId, const std::string& sceneName
         ASSERT_EQ(sh(step == 1 ? "xdotool key s" : "xdotool key Right s"), 0);
         std::string shot = dir.path + "/texmap-" + labId + "-" + sceneName + "-step" + std::to_string(step) + ".png";
         ASSERT_TRUE(waitForFile(shot, 10)) << shot;
-        OIIO::ImageBuf windowed = loadImage(shot);
-        OIIO::ImageBuf headless = renderScene(scene, lab, programs, step);
-        auto cmp = OIIO::ImageBufAlgo::compare(windowed, headless, 0.0f, 0.0f);
-        EXPECT_EQ(cmp.nfail, 0u) << labId << " step " << step << ": max error " << cmp.maxerror;
+        Image windowed = loadImage(shot);
+        Image headless = renderScene(scene, lab, programs, step);
+        EXPECT_EQ(largestDifference(windowed, headless), 0.0) << labId << " step " << step;
     }
     sh("xdotool key Escape");
     int status = 0;
@@ -124,12 +122,12 @@ void stopRunner(pid_t pid) {
 }
 
 // Share of the pixels in the top tenth of the window that are the banner's red.
-double bannerShare(const OIIO::ImageBuf& shot) {
-    int w = shot.spec().width, h = shot.spec().height / 10, red = 0;
+double bannerShare(const Image& shot) {
+    int w = shot.width, h = shot.height / 10, red = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             float p[4];
-            shot.getpixel(x, y, p);
+            shot.get(x, y, p, 4);
             red += p[0] > 0.35f && p[0] < 0.75f && p[1] < 0.2f && p[2] < 0.2f;
         }
     return double(red) / double(w * h);

@@ -2,7 +2,6 @@
 // show exactly what the headless renderer draws for the same scene.
 #include "window.h"
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
 #include "framebuffer.h"
@@ -13,7 +12,7 @@
 namespace texmap {
 namespace {
 
-OIIO::ImageBuf renderInWindow(const Scene& scene, const Lab& lab, int step) {
+Image renderInWindow(const Scene& scene, const Lab& lab, int step) {
     WindowOptions options;
     options.width = scene.width, options.height = scene.height, options.vsync = false;
     Window window(options);
@@ -38,18 +37,17 @@ TEST(Window, ShowsTheSamePixelsAsTheHeadlessRender) {
     ASSERT_TRUE(test::ensureDisplay()) << "no X server and Xvfb could not start";
     const Lab& lab = findLab("01-filters");
     Scene scene = loadScene(lab.folder() + "/scenes/plane.toml");
-    OIIO::ImageBuf windowed = renderInWindow(scene, lab, 5);
-    OIIO::ImageBuf headless;
+    Image windowed = renderInWindow(scene, lab, 5);
+    Image headless;
     {
         auto context = createHeadless(Backend::Auto);
         ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
         headless = renderScene(scene, lab, programs, 5);
     }
     // Alpha is left out: a window's default framebuffer may have none.
-    OIIO::ImageBuf a = OIIO::ImageBufAlgo::channels(windowed, 3, {0, 1, 2});
-    OIIO::ImageBuf b = OIIO::ImageBufAlgo::channels(headless, 3, {0, 1, 2});
-    auto cmp = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f);
-    EXPECT_EQ(cmp.nfail, 0u) << "max error " << cmp.maxerror << " at " << cmp.maxx << "," << cmp.maxy;
+    for (Image* image : {&windowed, &headless})
+        for (size_t i = 3; i < image->pixels.size(); i += 4) image->pixels[i] = 1;
+    EXPECT_EQ(largestDifference(windowed, headless), 0.0);
 }
 
 TEST(Window, ReportsHiDpiCorrectFramebufferSize) {

@@ -52,7 +52,7 @@ TEST(Labs, StubsCompileRunAndShowThePlaceholder) {
             Scene scene = loadScene(path);
             scene.format = ColorFormat::RGBA32F;
             for (int step = 1; step <= lab.lastStep(); ++step) {
-                OIIO::ImageBuf image = renderScene(scene, lab, stub, step);
+                Image image = renderScene(scene, lab, stub, step);
                 most = std::max(most, placeholderShare(image));
             }
         }
@@ -70,7 +70,7 @@ TEST(Labs, SolutionsRenderEverySceneAtEveryStepWithoutNaNOrInf) {
             Scene scene = loadScene(path);
             scene.format = ColorFormat::RGBA32F;
             for (int step = 1; step <= lab.lastStep(); ++step, ++images) {
-                OIIO::ImageBuf image = renderScene(scene, lab, solution, step);
+                Image image = renderScene(scene, lab, solution, step);
                 EXPECT_EQ(countNonFinite(image), 0) << path << " step " << step;
                 EXPECT_LT(placeholderShare(image), 0.01) << path << " step " << step << " shows the placeholder";
             }
@@ -87,9 +87,9 @@ TEST(Labs, EachStepIsItsOwnProgramAndTheComparisonStepsAreMadeOfTheirSteps) {
     if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
     auto context = createHeadless();
     Program::setWarnings(false);
-    auto pixel = [](const OIIO::ImageBuf& image, int x, int y) {
+    auto pixel = [](const Image& image, int x, int y) {
         float p[4] = {0, 0, 0, 0};
-        image.getpixel(x, y, p, 4);
+        image.get(x, y, p, 4);
         return glm::vec4(p[0], p[1], p[2], p[3]);
     };
     struct Case {
@@ -113,10 +113,10 @@ TEST(Labs, EachStepIsItsOwnProgramAndTheComparisonStepsAreMadeOfTheirSteps) {
             EXPECT_EQ(p.uniform("split", false) >= 0, step == c.sideBySide) << lab.id << " step " << step;
         }
         auto image = [&](int step) { return renderScene(scene, lab, programs, step); };
-        OIIO::ImageBuf left = image(c.left), right = image(c.right), diff = image(c.difference);
+        Image left = image(c.left), right = image(c.right), diff = image(c.difference);
         const float gain = renderer.params().at("diffGain");
         float worstDiff = 0, worstSide = 0;
-        OIIO::ImageBuf side = c.sideBySide ? image(c.sideBySide) : OIIO::ImageBuf();
+        Image side = c.sideBySide ? image(c.sideBySide) : Image();
         const float split = c.sideBySide ? renderer.params().at("split") : 0;
         for (int y = 0; y < scene.height; ++y)
             for (int x = 0; x < scene.width; ++x) {
