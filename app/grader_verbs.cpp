@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "batch.h"
 #include "compare.h"
@@ -53,40 +54,55 @@ static int grade(GradeArgs& a) {
 
 // Every known mistake must fail at least one test and its report's first
 // hint must name it; every correct variant must keep full marks; the
-// solution must pass all. Each lab's mistakes and variants are graded as a
-// class (grade-all, two at a time), each only on its own lab.
+// solution must pass all. All of it is graded as one class (grade-all, two
+// at a time, so no lab's last mistake leaves a core idle), each mistake and
+// variant only on its own lab.
 static int mutants(const GradeOptions& options) {
-    GradeResult solution = gradeSubmission(projectRoot() + "/solutions", options);
+    fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
+    fs::remove_all(tmp);
+    BatchOptions b;
+    b.submissions = (tmp / "class").string(), b.out = (tmp / "out").string();
+    b.jobs = 2, b.quiet = true;
+    b.grade = options;
+    b.grade.stopMatchingOnceNamed = true;  // only the first hint is checked here
+    // First in grade-all's order (by name): the largest, so it never runs alone at the end.
+    fs::create_directories(tmp / "class");
+    fs::copy(projectRoot() + "/solutions", tmp / "class" / "00-solution", fs::copy_options::recursive);
+    std::vector<TestPlan> plans = loadPlans(projectRoot());
+    // One "student" per change: LAB.m-NAME for a mistake, LAB.v-NAME for a variant.
+    std::map<std::string, std::pair<std::vector<Mistake>, std::vector<Mistake>>> changes;
+    for (const TestPlan& plan : plans) {
+        const Lab& lab = findLab(plan.lab);
+        if (!options.labs.empty() && std::find(options.labs.begin(), options.labs.end(), lab.id) == options.labs.end())
+            continue;
+        auto& [mistakes, correct] = changes[lab.id];
+        mistakes = loadMistakes(lab), correct = loadVariants(lab);
+        for (const auto& [prefix, list] : {std::make_pair("m-", &mistakes), std::make_pair("v-", &correct)})
+            for (const Mistake& m : *list) {
+                std::string student = lab.id + "." + prefix + m.name;
+                writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / "class" / student / lab.id).string());
+                b.labsOf[student] = {lab.id};
+            }
+    }
+    if (gradeAll(b).failed) throw Error("grading the mutants failed (see above)");
+    auto result = [&](const std::string& student) {
+        std::string dir = b.out + "/students/" + student;
+        return std::make_pair(gradeFromJson(nlohmann::json::parse(readTextFile(dir + "/result.json", 64 << 20))),
+                              readTextFile(dir + "/report.txt", 64 << 20));
+    };
+    GradeResult solution = result("00-solution").first;
     bool solutionPasses = std::all_of(solution.tests.begin(), solution.tests.end(),
                                       [](const TestResult& t) { return t.verdict == Verdict::Pass; });
     std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
                 solution.maxScore());
-    fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
     int caught = 0, total = 0, namedFirst = 0, accepted = 0, variants = 0;
     std::vector<std::string> unnamed;
-    for (const TestPlan& plan : loadPlans(projectRoot())) {
+    for (const TestPlan& plan : plans) {
+        if (!changes.count(plan.lab)) continue;
         const Lab& lab = findLab(plan.lab);
-        std::vector<Mistake> mistakes = loadMistakes(lab), correct = loadVariants(lab);
-        // One "student" per change: m-NAME for a mistake, v-NAME for a variant.
-        fs::remove_all(tmp);
-        for (const Mistake& m : mistakes)
-            writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / "class" / ("m-" + m.name) / lab.id).string());
-        for (const Mistake& v : correct)
-            writeMistake(lab, v, shaderDir(lab, true, ""), (tmp / "class" / ("v-" + v.name) / lab.id).string());
-        BatchOptions b;
-        b.submissions = (tmp / "class").string(), b.out = (tmp / "out").string();
-        b.jobs = 2, b.quiet = true;
-        b.grade = options;
-        b.grade.labs = {lab.id};
-        b.grade.stopMatchingOnceNamed = true;  // only the first hint is checked here
-        if (gradeAll(b).failed) throw Error("grading the mutants of " + lab.id + " failed (see above)");
-        auto result = [&](const std::string& student) {
-            std::string dir = b.out + "/students/" + student;
-            return std::make_pair(gradeFromJson(nlohmann::json::parse(readTextFile(dir + "/result.json", 64 << 20))),
-                                  readTextFile(dir + "/report.txt", 64 << 20));
-        };
+        const auto& [mistakes, correct] = changes[lab.id];
         for (const Mistake& m : mistakes) {
-            auto [r, text] = result("m-" + m.name);
+            auto [r, text] = result(lab.id + ".m-" + m.name);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
@@ -106,7 +122,7 @@ static int mutants(const GradeOptions& options) {
         }
         // The mirror image: every correct variant must keep every point.
         for (const Mistake& v : correct) {
-            GradeResult r = result("v-" + v.name).first;
+            GradeResult r = result(lab.id + ".v-" + v.name).first;
             variants++;
             bool full = r.score() == r.maxScore();
             accepted += full;

@@ -47,6 +47,7 @@ static std::string submissionKey(const std::string& dir, const std::string& grad
 static void gradeOne(const BatchOptions& o, const std::string& name, const std::string& key) {
     std::string dir = o.out + "/students/" + name;
     GradeOptions g = o.grade;
+    if (auto labs = o.labsOf.find(name); labs != o.labsOf.end()) g.labs = labs->second;
     if (o.report) g.reportDir = dir + "/report";
     GradeResult r = gradeSubmission(o.submissions + "/" + name, g);
     if (o.report) writeHtmlReport(r, dir + "/report");
@@ -128,7 +129,6 @@ BatchSummary gradeAll(const BatchOptions& o) {
         }
         while (int(running.size()) >= std::max(1, o.jobs)) reap(true);
         std::fflush(stdout), std::fflush(stderr);
-        finishLoadingImageFiles();  // no child inherits a half-opened loader
         pid_t pid = fork();
         if (pid == 0) {
             try {

@@ -5,6 +5,7 @@
 // submission regrades only what changed. OUT/gradebook.csv is rewritten
 // atomically at the end.
 #pragma once
+#include <map>
 #include <string>
 
 #include "grader.h"
@@ -17,6 +18,9 @@ struct BatchOptions {
     bool report = false;  // an HTML report per student
     bool quiet = false;   // no line per student
     GradeOptions grade;
+    // The labs graded for these students, where not grade.labs (texmap
+    // mutants: each known mistake only on its own lab).
+    std::map<std::string, std::vector<std::string>> labsOf;
 };
 
 struct BatchSummary {

@@ -103,7 +103,6 @@ std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, co
     int fds[2];
     if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
     std::fflush(stdout), std::fflush(stderr);
-    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid < 0) throw Error("cannot start a grading worker");
     if (pid == 0) {

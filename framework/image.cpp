@@ -1,6 +1,7 @@
 #include "image.h"
 
 #include <dlfcn.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -135,17 +136,21 @@ const ImageModule& imageModule() {
     return *module;
 }
 
+void finishLoadingImageFiles() {
+    std::lock_guard<std::mutex> lock(moduleMutex);
+    if (loader.thread.joinable()) loader.thread.join();
+}
+
 }  // namespace
 
 void startLoadingImageFiles() {
     std::lock_guard<std::mutex> lock(moduleMutex);
     if (module || loader.thread.joinable() || !moduleError.empty()) return;
+    // Every fork() waits for the load first: a child copies the loader's
+    // lock as it is, and one copied held would never be let go.
+    static const int atFork = pthread_atfork(finishLoadingImageFiles, nullptr, nullptr);
+    (void)atFork;
     loader.thread = std::thread(openModule);
-}
-
-void finishLoadingImageFiles() {
-    std::lock_guard<std::mutex> lock(moduleMutex);
-    if (loader.thread.joinable()) loader.thread.join();
 }
 
 bool imageFilesLoaded() {

@@ -72,12 +72,10 @@ void saveImage(const Image& image, const std::string& path);
 long countNonFinite(const Image& image);
 
 // Starts opening OpenImageIO on a thread of its own, for a process that will
-// read or write a file soon and has other work to do first. loadImage and
-// saveImage wait for it.
+// read or write a file soon and has other work to do first. loadImage,
+// saveImage and every fork() wait for it (a child must not inherit a loader
+// that another thread is in the middle of).
 void startLoadingImageFiles();
-// Waits for a load that startLoadingImageFiles began. Call it before fork():
-// a child must not inherit a loader that another thread was in the middle of.
-void finishLoadingImageFiles();
 // Whether OpenImageIO has been opened in this process (a test checks that a
 // process that only draws never opens it).
 bool imageFilesLoaded();
