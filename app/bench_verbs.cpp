@@ -66,6 +66,7 @@ static void coldCache(bool cold) {
 static double floorSeconds() {
     int fds[2];
     if (pipe(fds) != 0) return -1;
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);

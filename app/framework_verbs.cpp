@@ -83,6 +83,7 @@ static int render(const RenderOptions& o) {
 static bool measureOnce(Backend backend, double& createMs, double& frameMs) {
     int fds[2];
     if (pipe(fds) != 0) return false;
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);

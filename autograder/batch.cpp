@@ -129,6 +129,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
         }
         while (int(running.size()) >= std::max(1, o.jobs)) reap(true);
         std::fflush(stdout), std::fflush(stderr);
+        finishLoadingImageFiles();  // no child inherits a half-opened loader
         pid_t pid = fork();
         if (pid == 0) {
             try {

@@ -96,13 +96,14 @@ TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string
     return r;
 }
 
-// A worker for the lab's tests [next, to), forked from this (single
-// threaded) process.
+// A worker for the lab's tests [next, to), forked from this process once
+// its one other thread, opening OpenImageIO, is done.
 std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t next,
                                         size_t to, const GradeOptions& options) {
     int fds[2];
     if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
     std::fflush(stdout), std::fflush(stderr);
+    finishLoadingImageFiles();  // no child inherits a half-opened loader
     pid_t pid = fork();
     if (pid < 0) throw Error("cannot start a grading worker");
     if (pid == 0) {

@@ -59,11 +59,6 @@ class Worker {
             send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});
             _exit(2);
         }
-        // Image tests read goldens: open OpenImageIO while the first program
-        // compiles (after the context, whose driver the loader opens too). A
-        // worker of function tests never opens it.
-        for (size_t i = from; i < to; ++i)
-            if (plan_.tests[i].kind == "image") startLoadingImageFiles();
         try {
             nlohmann::json manifest = nlohmann::json::parse(readTextFile(manifestPath(lab_.id), 16 << 20));
             findings_ = checkSource(lab_, plan_, shaderDir_, manifest.value("stubs", nlohmann::json::object()));

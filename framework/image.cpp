@@ -1,10 +1,13 @@
 #include "image.h"
 
 #include <dlfcn.h>
-#include <pthread.h>
 #include <unistd.h>
+#ifdef __APPLE__
+#include <mach-o/dyld.h>
+#endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -84,36 +87,56 @@ long countNonFinite(const Image& image) {
 
 namespace {
 
-std::mutex moduleMutex;
-// Joined at exit, if a process ends before it asked for an image, so the
-// thread is never destroyed running.
+// The module, the error that stopped it opening, and the thread opening it,
+// behind one lock. All of it lives in one object, so nothing the thread writes
+// is destroyed before the thread is joined at exit.
 struct Loader {
-    std::thread thread;
+    std::mutex mutex;
+    std::atomic<const ImageModule*> module{nullptr};
+    std::string error;
+    std::thread* thread = nullptr;  // never destroyed in a child, which does not own it
+    pid_t owner = 0;                // the process whose thread it is
+
+    // Waits for this process's own thread; a forked child forgets its
+    // parent's (the forks wait for it first, finishLoadingImageFiles).
+    void join() {
+        if (!thread) return;
+        if (owner == getpid()) {
+            thread->join();
+            delete thread;
+        }
+        thread = nullptr;
+    }
     ~Loader() {
-        if (thread.joinable()) thread.join();
+        std::lock_guard<std::mutex> lock(mutex);
+        join();
     }
 } loader;
-const ImageModule* module = nullptr;
-std::string moduleError;
 
-// The folder of the program this code was linked into (dladdr: Linux and
-// macOS alike).
+// The folder of the running program (the module sits beside it).
 std::string programFolder() {
-    Dl_info info{};
-    if (!dladdr(reinterpret_cast<void*>(&programFolder), &info) || !info.dli_fname) return ".";
-    return std::filesystem::path(info.dli_fname).parent_path().string();
+#ifdef __APPLE__
+    char path[4096];
+    uint32_t size = sizeof path;
+    std::filesystem::path self = _NSGetExecutablePath(path, &size) == 0 ? std::filesystem::path(path) : "";
+#else
+    std::error_code ec;
+    std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+#endif
+    return self.parent_path().string();
 }
 
-// The module's file sits beside the program; TEXMAP_IMAGE_MODULE is where the
-// build put it, for the test programs, which live in other folders.
+// Beside the program first; then TEXMAP_IMAGE_MODULE, where the build put it,
+// for the test programs, which live in other folders.
 void openModule() {
     std::string tried;
-    for (std::string path : {programFolder() + "/" + TEXMAP_IMAGE_MODULE_NAME, std::string(TEXMAP_IMAGE_MODULE)}) {
+    std::string beside = programFolder() + "/" + TEXMAP_IMAGE_MODULE_NAME, built = TEXMAP_IMAGE_MODULE;
+    for (const std::string& path : beside == built ? std::vector<std::string>{built} : std::vector{beside, built}) {
         // Lazy binding: most of OpenImageIO's libraries are never called.
         void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
         if (!handle) {
             const char* why = dlerror();
-            tried += "\n  " + path + ": " + (why ? why : "cannot open");
+            tried += "\n  " + (why ? std::string(why) : path + ": cannot open");
             continue;
         }
         auto entry = reinterpret_cast<const ImageModule* (*)()>(dlsym(handle, "texmapImageModule"));
@@ -122,54 +145,53 @@ void openModule() {
             tried += "\n  " + path + ": not this build's image module (rebuild: ./texmap build)";
             continue;
         }
-        module = m;
+        loader.module = m;
         return;
     }
-    moduleError = "cannot open the image module, which reads and writes image files through OpenImageIO:" + tried;
+    loader.error = "cannot open the image module, which reads and writes image files through OpenImageIO:" + tried;
 }
 
-const ImageModule& imageModule() {
-    std::lock_guard<std::mutex> lock(moduleMutex);
-    if (loader.thread.joinable()) loader.thread.join();
-    if (!module && moduleError.empty()) openModule();
-    if (!module) throw Error(moduleError);
-    return *module;
-}
-
-void finishLoadingImageFiles() {
-    std::lock_guard<std::mutex> lock(moduleMutex);
-    if (loader.thread.joinable()) loader.thread.join();
+// For reading or writing `file`, which an error names.
+const ImageModule& imageModule(const std::string& file) {
+    if (const ImageModule* m = loader.module) return *m;
+    std::lock_guard<std::mutex> lock(loader.mutex);
+    loader.join();
+    if (!loader.module && loader.error.empty()) openModule();
+    if (!loader.module) throw Error(where(file) + loader.error);
+    return *loader.module;
 }
 
 }  // namespace
 
 void startLoadingImageFiles() {
-    std::lock_guard<std::mutex> lock(moduleMutex);
-    if (module || loader.thread.joinable() || !moduleError.empty()) return;
-    // Every fork() waits for the load first: a child copies the loader's
-    // lock as it is, and one copied held would never be let go.
-    static const int atFork = pthread_atfork(finishLoadingImageFiles, nullptr, nullptr);
-    (void)atFork;
-    loader.thread = std::thread(openModule);
+    std::lock_guard<std::mutex> lock(loader.mutex);
+    if (loader.module || loader.thread || !loader.error.empty()) return;
+    loader.owner = getpid();
+    loader.thread = new std::thread(openModule);
+}
+
+void finishLoadingImageFiles() {
+    std::lock_guard<std::mutex> lock(loader.mutex);
+    loader.join();
 }
 
 bool imageFilesLoaded() {
-    std::lock_guard<std::mutex> lock(moduleMutex);
-    return module != nullptr || loader.thread.joinable();
+    std::lock_guard<std::mutex> lock(loader.mutex);
+    return loader.module != nullptr || loader.thread;
 }
 
 Image loadImage(const std::string& path) {
     if (!std::filesystem::is_regular_file(path)) throw Error(where(path) + "no such image file");
     Image image;
     std::string error;
-    if (!imageModule().read(path.c_str(), &image, &error)) throw Error(where(path) + error);
+    if (!imageModule(path).read(path.c_str(), &image, &error)) throw Error(where(path) + error);
     return image;
 }
 
 void saveImage(const Image& image, const std::string& path) {
     namespace fs = std::filesystem;
     if (image.empty()) throw Error(where(path) + "cannot write image: it has no pixels");
-    const ImageModule& io = imageModule();
+    const ImageModule& io = imageModule(path);
     fs::path target(path);
     std::error_code ec;
     if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);

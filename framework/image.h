@@ -72,10 +72,15 @@ void saveImage(const Image& image, const std::string& path);
 long countNonFinite(const Image& image);
 
 // Starts opening OpenImageIO on a thread of its own, for a process that will
-// read or write a file soon and has other work to do first. loadImage,
-// saveImage and every fork() wait for it (a child must not inherit a loader
-// that another thread is in the middle of).
+// read or write a file soon and has other work to do first. loadImage and
+// saveImage wait for it.
 void startLoadingImageFiles();
+// Waits for a load that startLoadingImageFiles began. Call it before fork():
+// a child copies the dynamic loader's lock as it is, and one copied while
+// another thread held it is never let go. (Not a pthread_atfork handler:
+// older glibc and macOS hold their own lock while those run, and a library
+// the thread is opening may register one of its own.)
+void finishLoadingImageFiles();
 // Whether OpenImageIO has been opened in this process (a test checks that a
 // process that only draws never opens it).
 bool imageFilesLoaded();
