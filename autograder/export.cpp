@@ -132,6 +132,7 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
                                             "autograder/tests",
                                             "autograder/reference",
                                             "autograder/cases",
+                                            "docs/bench",  // benchmarks of the solutions, for the benchmark page
                                             "out"};
     // Pages for instructors, and the scripts that render the figures from
     // the solutions: they would only fail in a student copy.
