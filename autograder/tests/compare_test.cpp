@@ -88,6 +88,17 @@ TEST(Compare, AnEnvelopeAcceptsEveryValueBetweenItsBoundsAndNoMore) {
     EXPECT_NEAR(compareImages(flat(0.3f), high, low, 0.02).maxNeighbourhoodError, 0.1, 1e-6) << "bounds in any order";
 }
 
+// A grey file (one channel) is grey in R, G and B, as a texture upload reads
+// it: equal to the RGBA image of the same grey, and not to a red one.
+TEST(Compare, AGreyImageIsComparedAsGreyRGB) {
+    Image grey(8, 8, 1, false), rgba(8, 8, 4, false), red(8, 8, 4, false);
+    const float g[1] = {0.4f}, same[4] = {0.4f, 0.4f, 0.4f, 1}, onlyRed[4] = {0.4f, 0, 0, 1};
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) grey.set(x, y, g), rgba.set(x, y, same), red.set(x, y, onlyRed);
+    EXPECT_EQ(compareImages(grey, rgba, 0.0).maxError, 0);
+    EXPECT_NEAR(compareImages(grey, red, 0.0).maxError, 0.4, 1e-6);
+}
+
 TEST(Compare, SizeMismatchFails) {
     Image small(16, 32, 4, true);
     ImageComparison c = compareImages(small, triangle(0), 0.02);
