@@ -73,8 +73,6 @@ static int mutants(const GradeOptions& options) {
     std::map<std::string, std::pair<std::vector<Mistake>, std::vector<Mistake>>> changes;
     for (const TestPlan& plan : plans) {
         const Lab& lab = findLab(plan.lab);
-        if (!options.labs.empty() && std::find(options.labs.begin(), options.labs.end(), lab.id) == options.labs.end())
-            continue;
         auto& [mistakes, correct] = changes[lab.id];
         mistakes = loadMistakes(lab), correct = loadVariants(lab);
         for (const auto& [prefix, list] : {std::make_pair("m-", &mistakes), std::make_pair("v-", &correct)})
@@ -98,7 +96,6 @@ static int mutants(const GradeOptions& options) {
     int caught = 0, total = 0, namedFirst = 0, accepted = 0, variants = 0;
     std::vector<std::string> unnamed;
     for (const TestPlan& plan : plans) {
-        if (!changes.count(plan.lab)) continue;
         const Lab& lab = findLab(plan.lab);
         const auto& [mistakes, correct] = changes[lab.id];
         for (const Mistake& m : mistakes) {

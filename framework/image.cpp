@@ -36,7 +36,7 @@ Image toRGBA(const Image& image) {
     const int n = image.channels;
     if (n == 4) return image;
     Image rgba(image.width, image.height, 4, image.isFloat);
-    const int from[4] = {0, n >= 3 ? 1 : 0, n >= 3 ? 2 : 0, n == 4 ? 3 : (n == 2 ? 1 : -1)};
+    const int from[4] = {0, n >= 3 ? 1 : 0, n >= 3 ? 2 : 0, n == 2 ? 1 : -1};
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             const float* p = image.at(x, y);

@@ -98,16 +98,16 @@ struct Runner {
         // A lab with pictures in files opens OpenImageIO while the programs
         // compile (after the window: the loader opens its driver too). One of
         // procedural textures opens it only for a screenshot.
-        for (const std::string& path : scenes) {
+        auto readsAFile = [](const std::string& path) {
             try {
                 Scene scene = loadScene(path);
-                if (std::any_of(scene.textures.begin(), scene.textures.end(),
-                                [](const TextureDesc& t) { return !t.file.empty(); }))
-                    startLoadingImageFiles();
+                return std::any_of(scene.textures.begin(), scene.textures.end(),
+                                   [](const TextureDesc& t) { return !t.file.empty(); });
             } catch (const Error&) {
-                // Reported when the scene is shown.
+                return false;  // reported when the scene is shown
             }
-        }
+        };
+        if (std::any_of(scenes.begin(), scenes.end(), readsAFile)) startLoadingImageFiles();
         const std::string first = o.scene.empty() ? lab.firstScene : o.scene;
         if (!first.empty()) {
             auto it = std::find_if(scenes.begin(), scenes.end(),
