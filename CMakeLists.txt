@@ -70,6 +70,13 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(texmap ${app_sources})
 target_compile_options(texmap PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(texmap PRIVATE texmap_autograder texmap_suites texmap_labs texmap_framework CLI11::CLI11)
+# Error against run time (`texmap bench`): the instructor's repository only,
+# since it measures the solutions; a student copy has no bench/.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+  target_link_libraries(texmap PRIVATE texmap_bench)
+  target_compile_definitions(texmap PRIVATE TEXMAP_HAVE_BENCH)
+endif()
 
 # Tests that drive the real program: the runner window, Gradescope, mutants.
 foreach(test runner_test delivery_test platform_test)

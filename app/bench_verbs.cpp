@@ -258,15 +258,7 @@ static int benchFrames(int frames, int warmup) {
         std::string dir = shaderDir(lab, true, "");
         ProgramCache programs(lab.programFiles(dir));
         for (int step = 1; step <= lab.lastStep(); ++step) {
-            // The first scene if it is graded at this step, else the first by
-            // name that is, else the first scene.
-            std::vector<std::string> named;
-            for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes"))
-                if (e.path().extension() == ".toml" && loadScene(e.path().string()).step == step)
-                    named.push_back(e.path().stem().string());
-            std::sort(named.begin(), named.end());
-            std::string name = named.empty() || std::count(named.begin(), named.end(), lab.firstScene) ? lab.firstScene
-                                                                                                       : named.front();
+            std::string name = sceneShowingStep(lab, step);
             Scene scene = loadScene(lab.scenePath(name));
             scene.width = 1280, scene.height = 720;
             SceneRenderer renderer(scene, lab);

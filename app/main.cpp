@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     texmap::addFrameworkVerbs(app, verbs);
     texmap::addGraderVerbs(app, verbs);
     texmap::addBenchVerbs(app, verbs);
+    texmap::addMethodBenchVerbs(app, verbs);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -132,6 +132,16 @@ std::vector<ShaderFile> Lab::functionFiles(const std::string& dir) const {
     return read;
 }
 
+std::string sceneShowingStep(const Lab& lab, int step) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> named;
+    for (const auto& e : fs::directory_iterator(lab.folder() + "/scenes"))
+        if (e.path().extension() == ".toml" && loadScene(e.path().string()).step == step)
+            named.push_back(e.path().stem().string());
+    std::sort(named.begin(), named.end());
+    return named.empty() || std::count(named.begin(), named.end(), lab.firstScene) ? lab.firstScene : named.front();
+}
+
 std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders) {
     namespace fs = std::filesystem;
     if (!shaders.empty()) {

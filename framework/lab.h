@@ -119,6 +119,11 @@ std::string projectRoot();
 // Where a lab's student files are for `--solution` / `--shaders DIR` / neither.
 // DIR may hold the lab folders (a submission of labs/) or the files themselves.
 std::string shaderDir(const Lab& lab, bool solution, const std::string& shaders);
+
+// The scene the benchmarks show `step` with: the lab's first scene if it
+// is set to that step, else the first by name that is, else the first
+// scene. Its name in the lab's scenes/.
+std::string sceneShowingStep(const Lab& lab, int step);
 // Throws Error naming the first student file in `dir` that the grader would
 // refuse (a link, too large, binary: files.h), so the window and `render`
 // never run what grading will not accept.

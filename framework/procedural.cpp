@@ -1,6 +1,7 @@
 #include "procedural.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace texmap {
 
@@ -12,6 +13,16 @@ Image makeCheckerboard(int width, int height, int cells) {
             bool odd = ((x * cells / width) + (y * cells / height)) % 2;
             image.set(x, y, odd ? dark : light);
         }
+    return image;
+}
+
+Image makeSinusoid(int width, int height) {
+    Image image(width, height, 4, false);
+    for (int x = 0; x < width; ++x) {
+        float v = float(0.5 + 0.5 * std::cos(2 * M_PI * (x + 0.5) / 8));
+        const float p[4] = {v, v, v, 1};
+        for (int y = 0; y < height; ++y) image.set(x, y, p);
+    }
     return image;
 }
 

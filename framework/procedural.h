@@ -2,6 +2,9 @@
 //   checkerboard  two colours, for aliasing and minification
 //   uvGrid        colour ramps (red = s, green = t) under a grid with an
 //                 "F" in every cell: a flip or mirror is obvious at a glance
+//   sinusoid      grey 1/2 + 1/2 cos(2 pi (i + 1/2) / 8) along s: its box average
+//                 over any 8 texels is exactly 1/2, a check of filters and
+//                 of a ground truth
 //   texelCode     every texel stores its own coordinates and mip level, so
 //                 a test can tell exactly which texel and level were read
 #pragma once
@@ -13,6 +16,10 @@ namespace texmap {
 
 Image makeCheckerboard(int width, int height, int cells);
 Image makeUvGrid(int width, int height, int cells = 8);
+// Period 8 texels along s, constant along t, RGBA8. The values come in pairs
+// 1/2 + c and 1/2 - c, which round to 8 bits as k and 255 - k, so the
+// average over a period stays exactly 1/2 after rounding.
+Image makeSinusoid(int width, int height);
 
 // Level L of a texel-code chain, float RGBA: R = (i + 0.5) / width_L,
 // G = (j + 0.5) / height_L, B = L / 16, A = 1, with (i, j) the texel in GL's

@@ -14,6 +14,7 @@ Image loadTextureImage(const Scene& scene, const TextureDesc& d) {
     try {
         if (d.procedural == "checker") return makeCheckerboard(d.width, d.height, d.cells);
         if (d.procedural == "uvgrid") return makeUvGrid(d.width, d.height, d.cells);
+        if (d.procedural == "sinusoid") return makeSinusoid(d.width, d.height);
         return loadImage(d.file);
     } catch (const Error& e) {
         throw Error(where(scene.path, d.pos.line, d.pos.column) + "texture '" + d.name + "': " + e.what());

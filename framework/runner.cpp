@@ -17,11 +17,13 @@
 #include <optional>
 
 #include "calls_panel.h"
+#include "format.h"
 #include "framebuffer.h"
 #include "lab.h"
 #include "panel_text.h"
 #include "renderer.h"
 #include "scene_panel.h"
+#include "view_readout.h"
 #include "window.h"
 
 namespace texmap {
@@ -87,6 +89,10 @@ struct Runner {
     bool pixelExact = false;
     std::unique_ptr<Framebuffer> large, largeReference;
     double lastX = 0, lastY = 0, frameMs = 0;
+    // A measure of the picture shown, where a layer above adds one (lab 1's
+    // error against its ground truth), and the scene's own draw time.
+    std::unique_ptr<ViewReadout> readout;
+    double drawMs = 0;
     int step = 1;
     float gain = 8;
     std::string lastError;
@@ -121,6 +127,7 @@ struct Runner {
         std::string solutions = projectRoot() + "/solutions/" + lab.id;  // absent from a student copy
         if (!o.solution && fs::is_directory(solutions))
             reference = std::make_unique<ReloadingPrograms>(lab.programFiles(solutions));
+        readout = std::make_unique<ViewReadout>(lab.id);
         present = compileProgram({{"present.vert", kPresentVertex}}, {{"present.frag", kPresentFragment}});
         square = std::make_unique<Mesh>(makeSquare());
         loadCurrentScene(o.step);
@@ -238,6 +245,28 @@ struct Runner {
 
     void setStep(int s) { step = std::clamp(s, 1, lab.lastStep()); }
 
+    // Everything the picture at the scene's size depends on, for the readout.
+    std::string shownKey() const {
+        Camera c = moved ? orbit->camera() : scene->camera;
+        std::string key =
+            stem() + format("|%d|%d|%d|%g %g %g|%g %g %g|%g", step, program->builds(), int(program->error().empty()),
+                            c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.fovyDegrees);
+        for (const TextureDesc& t : scene->textures) {
+            Sampler s = renderer->sampler(t.name);
+            key += format("|%s %d %d %d %d %g %g", t.name.c_str(), s.minFilter, s.magFilter, s.wrapS, s.wrapT,
+                          s.anisotropy, s.lodBias);
+        }
+        for (const auto& [name, value] : renderer->params()) key += format("|%s %g", name.c_str(), value);
+        return key;
+    }
+
+    ViewShown shown() const {
+        ViewShown v{*scene, step, renderer->params(), image->read()};
+        v.scene.camera = moved ? orbit->camera() : scene->camera;
+        for (TextureDesc& t : v.scene.textures) t.sampler = renderer->sampler(t.name);
+        return v;
+    }
+
     std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
     // The scene image at its own size, and the whole window as it is on
@@ -317,6 +346,9 @@ struct Runner {
         else
             ImGui::TextWrapped("%.2f ms/frame at %dx%d, as graded (P: fill the window)", frameMs, scene->width,
                                scene->height);
+        if (readout->active())
+            ImGui::TextWrapped("%.2f ms to draw at %dx%d (glFinish). %s", drawMs, scene->width, scene->height,
+                               readout->text().c_str());
         ImGui::TextWrapped("Step %d/%d: %s", step, lab.lastStep(), lab.steps[size_t(step - 1)].title.c_str());
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
         ImGui::TextWrapped("%s", lab.steps[size_t(step - 1)].note.c_str());
@@ -415,12 +447,20 @@ struct Runner {
             int width, height;
             window.framebufferSize(width, height);
             if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, framesToDraw = 3;
+            if (readout->update(shownKey(), [this] { return shown(); })) framesToDraw = 2;
             if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
             framesToDraw--;
             updateGolden();
             if (recordSetup) recordSetup = false, recordSceneSetup();
             int builds = program->builds();
+            auto drawStart = std::chrono::steady_clock::now();
             renderScene(*program, *image);
+            if (readout->active()) {
+                glFinish();  // the draw's own time, for the readout
+                double ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
+                drawMs = drawMs == 0 ? ms : drawMs * 0.8 + ms * 0.2;
+            }
             // The solution at the scene's size only where that size is shown;
             // yours always, for the S key's screenshot.
             if (drawsLarge())

@@ -257,9 +257,9 @@ Scene parseScene(const std::string& text, const std::string& path) {
             r.failHere("texture '" + d.name + "' needs exactly one of 'file', 'procedural' or 'cube'");
         if (!file.empty()) d.file = (folder / file).lexically_normal().string();
         if (!d.procedural.empty() && d.procedural != "checker" && d.procedural != "uvgrid" &&
-            d.procedural != "texelcode")
+            d.procedural != "sinusoid" && d.procedural != "texelcode")
             r.fail(*r.node("procedural"),
-                   "unknown procedural texture '" + d.procedural + "' (checker, uvgrid or texelcode)");
+                   "unknown procedural texture '" + d.procedural + "' (checker, uvgrid, sinusoid or texelcode)");
         glm::vec2 size = r.vec<2>("size", glm::vec2(64));
         if (size.x < 1 || size.y < 1 || size.x > 4096 || size.y > 4096 || size != glm::floor(size))
             r.fail(*r.node("size"), "texture.size must be two whole numbers from 1 to 4096");

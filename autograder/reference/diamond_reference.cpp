@@ -194,6 +194,7 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
                                                                  std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;
+            check.sumSteps += floatStepsOff(want, gotFloat);
         }
     return check;
 }

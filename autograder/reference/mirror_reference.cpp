@@ -115,6 +115,7 @@ ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache
             int worst = stepsOff(want, got, gotFloat);
             check.worstSteps = std::max(check.worstSteps, worst);
             check.overOne += worst > 1;
+            check.sumSteps += floatStepsOff(want, gotFloat);
         }
     return check;
 }

@@ -16,6 +16,10 @@ struct ShadingCheck {
     // amplified difference (step 9), of the difference before diffGain.
     int worstSteps = 0;
     long overOne = 0;  // compared pixels more than one step off
+    // Sum over compared pixels of the largest channel's difference between
+    // the reference and the float render, in 8-bit steps, unrounded.
+    double sumSteps = 0;
+    double meanSteps() const { return pixels ? sumSteps / double(pixels) : 0; }
 };
 
 // Renders `scene` at `step` with `programs` (the solution's) and compares

@@ -113,4 +113,11 @@ int stepsOff(dvec4 want, const float got[4], const float gotFloat[4]) {
     return worst;
 }
 
+double floatStepsOff(dvec4 want, const float gotFloat[4]) {
+    double worst = 0;
+    for (int k = 0; k < 4; ++k)
+        worst = std::max(worst, std::fabs(std::clamp(want[k], 0.0, 1.0) - std::clamp(double(gotFloat[k]), 0.0, 1.0)));
+    return worst * 255;
+}
+
 }  // namespace texmap

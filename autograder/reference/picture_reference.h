@@ -59,5 +59,8 @@ ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& progr
 // How far the 8-bit render and the float one (clamped, as the grader compares
 // it) are from `want`, in 8-bit steps: the larger, over the four channels.
 int stepsOff(glm::dvec4 want, const float got[4], const float gotFloat[4]);
+// The float render's distance from `want`, both clamped, in 8-bit steps and
+// not rounded: the largest of the four channels.
+double floatStepsOff(glm::dvec4 want, const float gotFloat[4]);
 
 }  // namespace texmap

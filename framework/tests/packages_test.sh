@@ -46,15 +46,17 @@ said=$(TEXMAP_PACKAGES=ubuntu-22.04 "$root/texmap" packages 2>&1 | head -1)
 [ "$said" = framework/packages/ubuntu-22.04.txt ] || fail "TEXMAP_PACKAGES is not obeyed: $said"
 TEXMAP_PACKAGES=nonesuch "$root/texmap" packages >/dev/null 2>&1 && fail "TEXMAP_PACKAGES=nonesuch is accepted"
 
-# Every list: package names only, a build part and a [test] part.
+# Every list: package names only, a build part, a [test] part and a [bench] part.
 for list in "$root"/framework/packages/*.txt; do
   name=$(basename "$list" .txt)
   out=$(TEXMAP_PACKAGES=$name "$root/texmap" packages)
   build=$(sed -n 's/^build: //p' <<<"$out")
   tests=$(sed -n 's/^test: //p' <<<"$out")
+  benches=$(sed -n 's/^bench: //p' <<<"$out")
   [ -n "$build" ] || fail "$name: no build packages"
   [ -n "$tests" ] || fail "$name: no [test] packages"
-  for pkg in $build $tests; do
+  [ -n "$benches" ] || fail "$name: no [bench] packages"
+  for pkg in $build $tests $benches; do
     [[ $pkg =~ ^[a-z0-9][a-z0-9+.-]+$ ]] || fail "$name: '$pkg' is not a package name"
   done
 done
