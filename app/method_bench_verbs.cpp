@@ -81,10 +81,12 @@ void addMethodBenchVerbs(CLI::App& app, Verbs& verbs) {
     auto labs =
         std::make_shared<std::vector<std::string>>(std::vector<std::string>{"01-filters", "03-mirror", "04-diamond"});
     auto quick = std::make_shared<bool>(false), noPlots = std::make_shared<bool>(false);
+    auto replot = std::make_shared<std::string>();
     auto backends = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"osmesa", "egl", "window"});
     CLI::App* b = app.add_subcommand(
         "bench", "Error against run time of every filtering method, against a converged ground truth, plotted");
-    b->add_option("--out", *out, "Folder for the CSVs, summary.md and plots/")->required();
+    b->add_option("--out", *out, "Folder for the CSVs, summary.md and plots/");
+    b->add_option("--replot", *replot, "Draw DIR/plots/ again from DIR's CSVs, measuring nothing");
     b->add_option("--lab", *labs, "A lab measured (repeatable; default 01-filters, 03-mirror and 04-diamond)");
     b->add_flag("--quick", *quick, "A small run: small pictures, two lab 1 scenes, few frames (the test suite's)");
     b->add_flag("--no-plots", *noPlots, "Write the CSVs and the summary only (no gnuplot)");
@@ -92,6 +94,13 @@ void addMethodBenchVerbs(CLI::App& app, Verbs& verbs) {
         ->delimiter(',')
         ->check(CLI::IsMember({"osmesa", "egl", "window"}));
     verbs.add(b, [=] {
+        if (!replot->empty()) {
+            if (!out->empty()) throw Error("bench: --replot DIR draws into DIR; give it without --out");
+            bench::writePlots(*replot, bench::readResults(*replot));
+            std::printf("drew %s/plots/ again from its CSVs\n", replot->c_str());
+            return 0;
+        }
+        if (out->empty()) throw Error("bench: --out DIR is required (or --replot DIR)");
         std::string command = "texmap bench --out " + *out + (*quick ? " --quick" : "");
         return runBench(*out, *labs, *quick, *noPlots, *backends, command);
     });

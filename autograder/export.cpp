@@ -133,7 +133,7 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
                                             "autograder/reference",
                                             "autograder/cases",
                                             "docs/bench",  // benchmarks of the solutions, for the benchmark page
-                                            "bench",       // error against run time: the solutions, lab 1's sampling in C++
+                                            "bench",  // error against run time: the solutions, lab 1's sampling in C++
                                             "out"};
     // Pages for instructors, and the scripts that render the figures from
     // the solutions: they would only fail in a student copy.
@@ -144,8 +144,9 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
             hiddenImages[fs::relative(e.path(), root).string()] = loadImage(e.path().string());
     // The architecture page follows the instructor's repository (solutions,
     // `./texmap test`, the references): commands a student copy cannot run.
-    std::set<std::string> instructorOnly = {"docs/instructor-guide.md", "docs/adding-a-lab.md", "docs/benchmarks.md",
-                                            "docs/bench.md", "docs/architecture.md", "docs/templates/student-readme.md"};
+    std::set<std::string> instructorOnly = {"docs/instructor-guide.md", "docs/adding-a-lab.md",
+                                            "docs/benchmarks.md",       "docs/bench.md",
+                                            "docs/architecture.md",     "docs/templates/student-readme.md"};
     for (const auto& e : fs::recursive_directory_iterator(root / "docs/figures"))
         if (e.path().filename() == "render.sh") instructorOnly.insert(fs::relative(e.path(), root).string());
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {

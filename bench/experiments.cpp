@@ -44,7 +44,7 @@ std::string sceneToml(const std::string& name, const std::string& texture, int s
         // A floor 16 units across, 16 repeats of the texture, seen from 3
         // units away at `elevation` degrees above it: about 2.5 texels a
         // pixel where the eye looks, at 256 pixels.
-        double a = std::stod(name.substr(6)) * M_PI / 180;
+        double a = std::stod(name.substr(6)) * 3.14159265358979323846 / 180;
         s += format("[camera]\neye = [0, %.9f, %.9f]\ntarget = [0, 0, 0]\nfovy = 45\n%s", 3 * std::sin(a),
                     3 * std::cos(a), std::abs(std::cos(a)) < 1e-6 ? "up = [0, 0, -1]\n" : "");
         object += "rotate = [-90, 1, 0, 0]\nscale = [8, 8, 1]\nuv_scale = [16, 16]\n";

@@ -30,6 +30,19 @@ std::string rowsCsv(const std::vector<Row>& rows) {
     return out;
 }
 
+Results readResults(const std::string& dir) {
+    Results res;
+    auto read = [&](const std::string& name) {
+        std::string path = dir + "/" + name;
+        if (!fs::is_regular_file(path)) throw Error(path + ": no such file (a folder `texmap bench --out` wrote?)");
+        return readTextFile(path, size_t(64) << 20);
+    };
+    for (const char* e : {"filters", "growth", "backends"})
+        for (Row& r : parseRowsCsv(read(std::string(e) + ".csv"))) res.rows.push_back(r);
+    res.shading = parseShadingCsv(read("shading.csv"));
+    return res;
+}
+
 std::vector<Row> parseRowsCsv(const std::string& csv) {
     std::vector<Row> rows;
     std::istringstream in(csv);
@@ -270,7 +283,10 @@ void writeResults(const std::string& dir, const Results& res, const RunInfo& inf
         writeFileAtomic(dir + "/" + e + ".csv", rowsCsv(only(res.rows, e)));
     writeFileAtomic(dir + "/shading.csv", shadingCsv(res.shading));
     writeFileAtomic(dir + "/summary.md", summaryMarkdown(res, info));
-    if (!plots) return;
+    if (plots) writePlots(dir, res);
+}
+
+void writePlots(const std::string& dir, const Results& res) {
     std::map<std::string, std::string> data;
     std::string script = plotScript(res, data);
     std::vector<std::pair<std::string, std::string>> shading;

@@ -24,5 +24,11 @@ std::string summaryMarkdown(const Results& results, const RunInfo& info);
 // `plots`, DIR/plots/ (the data, plots.gp, and the SVGs gnuplot draws from
 // it). Throws Error naming what failed; gnuplot missing is one of them.
 void writeResults(const std::string& dir, const Results& results, const RunInfo& info, bool plots);
+// DIR/plots/ alone, from the rows given.
+void writePlots(const std::string& dir, const Results& results);
+// The rows of DIR's CSVs, as writeResults wrote them (Error naming a
+// missing or malformed file): `texmap bench --replot DIR` draws the plots
+// again from them, without measuring again.
+Results readResults(const std::string& dir);
 
 }  // namespace texmap::bench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "diamond_reference.h"
 #include "error.h"
@@ -120,13 +121,35 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
 
 std::string shadingCsv(const std::vector<ShadingRow>& rows) {
     std::string out =
-        "experiment,lab,scene,step,size,bounces,pixels,masked,largest_steps,mean_steps,over_one,non_finite,"
+        "experiment,lab,scene,step,size,height,bounces,pixels,masked,largest_steps,mean_steps,over_one,non_finite,"
         "schlick_vs_exact_steps,against_most_bounces,ms_per_frame,gpu_ms_per_frame\n";
     for (const ShadingRow& r : rows)
-        out += format("%s,%s,%s,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%.4g,%.4g\n", r.experiment.c_str(),
-                      r.lab.c_str(), r.scene.c_str(), r.step, r.size, r.bounces, r.pixels, r.masked, r.largest, r.mean,
-                      r.overOne, r.nonFinite, r.schlickVsExact, r.againstMostBounces, r.ms, r.gpuMs);
+        out += format("%s,%s,%s,%d,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%.4g,%.4g\n", r.experiment.c_str(),
+                      r.lab.c_str(), r.scene.c_str(), r.step, r.size, r.height, r.bounces, r.pixels, r.masked,
+                      r.largest, r.mean, r.overOne, r.nonFinite, r.schlickVsExact, r.againstMostBounces, r.ms, r.gpuMs);
     return out;
+}
+
+std::vector<ShadingRow> parseShadingCsv(const std::string& csv) {
+    std::vector<ShadingRow> rows;
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream fields(line);
+        for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+        if (f.size() != 17) throw Error("bench: a shading line has " + std::to_string(f.size()) + " fields: " + line);
+        ShadingRow r;
+        r.experiment = f[0], r.lab = f[1], r.scene = f[2];
+        r.step = std::stoi(f[3]), r.size = std::stoi(f[4]), r.height = std::stoi(f[5]), r.bounces = std::stoi(f[6]);
+        r.pixels = std::stol(f[7]), r.masked = std::stol(f[8]), r.largest = std::stoi(f[9]);
+        r.mean = std::stod(f[10]), r.overOne = std::stol(f[11]), r.nonFinite = std::stol(f[12]);
+        r.schlickVsExact = std::stoi(f[13]), r.againstMostBounces = std::stod(f[14]);
+        r.ms = std::stod(f[15]), r.gpuMs = std::stod(f[16]);
+        rows.push_back(r);
+    }
+    return rows;
 }
 
 std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
@@ -164,17 +187,23 @@ std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
 
 std::string shadingPlots(const std::vector<ShadingRow>& rows, std::vector<std::pair<std::string, std::string>>& data) {
     std::string bounces, gp;
+    // The most bounces is the error's reference itself: no error point there.
+    int most = 0;
+    for (const ShadingRow& r : rows)
+        if (r.experiment == "bounces") most = std::max(most, r.bounces);
     for (const ShadingRow& r : rows)
         if (r.experiment == "bounces")
-            bounces += format("%d %.6g %.6g\n", r.bounces, std::max(r.againstMostBounces, 1e-3), r.ms);
+            bounces += r.bounces == most ? format("%d - %.6g\n", r.bounces, r.ms)
+                                         : format("%d %.6g %.6g\n", r.bounces, r.againstMostBounces, r.ms);
     if (!bounces.empty()) {
         data.push_back({"data/bounces.dat", bounces});
         gp +=
-            "unset label 1\nunset logscale\nset logscale y\nset y2tics\nset output 'bounces.svg'\n"
-            "set title 'lab 4, step 4: bounces against error and time'\nset xlabel 'bounces'\n"
-            "set ylabel 'RMSE against the most bounces (8-bit steps)'\nset y2label 'ms a frame'\n"
+            "unset label 1\nunset logscale\nset datafile missing '-'\nset yrange [0:*]\nset y2tics\n"
+            "set output 'bounces.svg'\nset title 'lab 4, step 4: bounces against error and time'\n"
+            "set xlabel 'bounces'\nset ylabel 'RMSE against the most bounces (8-bit steps)'\nset y2label 'ms a frame'\n"
             "plot 'data/bounces.dat' using 1:2 with linespoints pt 7 title 'error', "
-            "'' using 1:3 axes x1y2 with linespoints pt 5 title 'time'\nunset y2tics\nunset y2label\n";
+            "'' using 1:3 axes x1y2 with linespoints pt 5 title 'time'\n"
+            "unset y2tics\nunset y2label\nset autoscale y\n";
     }
     std::map<std::string, std::string> growth;
     for (const ShadingRow& r : rows)

@@ -19,7 +19,8 @@ Image makeCheckerboard(int width, int height, int cells) {
 Image makeSinusoid(int width, int height) {
     Image image(width, height, 4, false);
     for (int x = 0; x < width; ++x) {
-        float v = float(0.5 + 0.5 * std::cos(2 * M_PI * (x + 0.5) / 8));
+        const double pi = 3.14159265358979323846;
+        float v = float(0.5 + 0.5 * std::cos(2 * pi * (x + 0.5) / 8));
         const float p[4] = {v, v, v, 1};
         for (int y = 0; y < height; ++y) image.set(x, y, p);
     }

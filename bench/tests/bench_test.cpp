@@ -2,12 +2,14 @@
 // `texmap bench --quick` run.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "experiments.h"
 #include "methods.h"
@@ -16,6 +18,8 @@
 #include "report.h"
 #include "test_util.h"
 #include "truth.h"
+#include "view_measure.h"
+#include "view_readout.h"
 
 namespace texmap::bench {
 namespace {
@@ -215,6 +219,59 @@ TEST(Bench, QuickRunWritesCsvSummaryAndPlotsForEveryMethod) {
     EXPECT_EQ(rowsOf["steps"], findLab("03-mirror").lastStep() + findLab("04-diamond").lastStep());
     EXPECT_EQ(rowsOf["bounces"], 9);
     EXPECT_EQ(rowsOf["growth"], 4);
+}
+
+// The lab 1 window's readout: what is on screen against the truth, and a
+// clear "not for" where the truth does not apply.
+TEST(WindowReadout, MeasuresTheViewShownAndSaysWhenItCannot) {
+    auto context = test::contextOrSkip(Backend::Auto);
+    const Lab& lab = findLab("01-filters");
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
+    ViewShown v{loadScene(lab.scenePath("plane")), 1, {}, {}};
+    v.picture = renderScene(v.scene, lab, programs, 1);
+    std::string line = measureLab1View(v);
+    EXPECT_NE(line.find("RMSE"), std::string::npos) << line;
+    // The nearest filter on the same view is further from the truth.
+    ViewShown nearest = v;
+    nearest.scene.textures[0].sampler.minFilter = nearest.scene.textures[0].sampler.magFilter = GL_NEAREST;
+    nearest.picture = renderScene(nearest.scene, lab, programs, 1);
+    auto rmseOf = [](const std::string& s) { return std::stod(s.substr(s.find("RMSE ") + 5)); };
+    EXPECT_GT(rmseOf(measureLab1View(nearest)), rmseOf(line) + 1);
+    v.step = 6;
+    EXPECT_NE(measureLab1View(v).find("not for a step that shows two pictures"), std::string::npos);
+    ViewShown clamped = nearest;
+    clamped.step = 1;
+    clamped.scene.textures[0].sampler.wrapS = GL_CLAMP_TO_EDGE;
+    EXPECT_NE(measureLab1View(clamped).find("the truth repeats"), std::string::npos) << measureLab1View(clamped);
+}
+
+// The window's side: a measure starts once the view has been still a
+// moment, its answer shows for that view only, and a change measures again.
+TEST(WindowReadout, AnswersForTheViewItMeasuredOnly) {
+    setViewMeasure("test-lab", [](const ViewShown& v) { return "step " + std::to_string(v.step); });
+    ViewReadout readout("test-lab");
+    ASSERT_TRUE(readout.active());
+    EXPECT_FALSE(ViewReadout("no-such-lab").active());
+    int step = 3;
+    auto capture = [&] {
+        ViewShown v;
+        v.step = step;
+        return v;
+    };
+    auto waitFor = [&](const std::string& key) {
+        for (int i = 0; i < 400; ++i) {
+            if (readout.update(key, capture)) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        return false;
+    };
+    ASSERT_TRUE(waitFor("a"));
+    EXPECT_EQ(readout.text(), "step 3");
+    step = 4;
+    readout.update("b", capture);
+    EXPECT_NE(readout.text().find("the view changed"), std::string::npos) << readout.text();
+    ASSERT_TRUE(waitFor("b"));
+    EXPECT_EQ(readout.text(), "step 4");
 }
 
 }  // namespace
