@@ -95,13 +95,20 @@ void addMethodBenchVerbs(CLI::App& app, Verbs& verbs) {
         ->check(CLI::IsMember({"osmesa", "egl", "window"}));
     verbs.add(b, [=] {
         if (!replot->empty()) {
+            if (replot->find('\'') != std::string::npos)
+                throw Error("bench: --replot must not contain a quote: " + *replot);
             if (!out->empty()) throw Error("bench: --replot DIR draws into DIR; give it without --out");
             bench::writePlots(*replot, bench::readResults(*replot));
             std::printf("drew %s/plots/ again from its CSVs\n", replot->c_str());
             return 0;
         }
         if (out->empty()) throw Error("bench: --out DIR is required (or --replot DIR)");
-        std::string command = "texmap bench --out " + *out + (*quick ? " --quick" : "");
+        std::string command =
+            "texmap bench --out " + *out + (*quick ? " --quick" : "") + (*noPlots ? " --no-plots" : "");
+        if (*labs != std::vector<std::string>{"01-filters", "03-mirror", "04-diamond"})
+            for (const std::string& l : *labs) command += " --lab " + l;
+        if (*backends != std::vector<std::string>{"osmesa", "egl", "window"})
+            for (const std::string& b : *backends) command += " --backends " + b;
         return runBench(*out, *labs, *quick, *noPlots, *backends, command);
     });
 }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,7 +90,8 @@ struct Step {
 };
 
 static std::vector<Row> measure(const Case& k, Lab1& lab1, const std::vector<Method>& methods, const Options& opts,
-                                const Step& o, const std::string& backend, double* analytic) {
+                                const Step& o, const std::string& backend, double* analytic,
+                                double* truthLargest = nullptr) {
     std::string path = projectRoot() + "/bench/" + k.scene + "-" + k.texture + ".toml";
     Scene scene = parseScene(sceneToml(k.scene, k.texture, k.size), path);
     Image texture = loadTextureImage(scene, *scene.texture("tex1"));
@@ -103,6 +105,7 @@ static std::vector<Row> measure(const Case& k, Lab1& lab1, const std::vector<Met
             std::fprintf(stderr, "bench: %s %s %dx%d: the ground truth did not converge (N against 2N: %.2e)\n",
                          k.scene.c_str(), k.texture.c_str(), k.size, k.size, t.convergence);
         convergence = std::max(convergence, t.convergence);
+        if (truthLargest) *truthLargest = std::max(*truthLargest, t.largest);
         truths.push_back(std::move(t.picture));
     }
     if (analytic && k.scene == "one-axis" && k.texture == "sinusoid")
@@ -144,6 +147,10 @@ static void runBackends(const Options& opts, const Step& o, Results& out, int si
         fs::path file = fs::temp_directory_path() / format("texmap-bench-%d-%s.csv", int(getpid()), backendName(b));
         finishLoadingImageFiles();  // no child inherits a half-opened loader
         pid_t pid = fork();
+        if (pid < 0) {
+            out.unavailable.push_back(std::string(backendName(b)) + ": cannot start a process for it (fork failed)");
+            continue;
+        }
         if (pid == 0) {
             int status = 0;
             try {
@@ -162,7 +169,8 @@ static void runBackends(const Options& opts, const Step& o, Results& out, int si
             _exit(status);
         }
         int status = 0;
-        waitpid(pid, &status, 0);
+        while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
         std::ifstream in(file);
         std::stringstream text;
         text << in.rdbuf();
@@ -214,7 +222,7 @@ Results runExperiments(const Options& o) {
         for (const std::string& scene : scenes)
             for (const std::string& texture : textures)
                 for (Row& r : measure({"filters", scene, texture, size, o.positions}, lab1, methods, o, step, backend,
-                                      &out.analyticLargest))
+                                      &out.analyticLargest, &out.truthLargest))
                     out.rows.push_back(r);
         for (int s : sizes)
             for (Row& r : measure({"growth", "floor-10", "checker", s, 1}, lab1, methods, o, step, backend, nullptr))

@@ -46,6 +46,7 @@ struct Results {
     std::vector<ShadingRow> shading;
     std::string renderer;                  // GL_RENDERER of the main context
     std::vector<std::string> unavailable;  // "window: why", for backends that could not run
+    double truthLargest = 0;               // the largest one-pixel, one-channel difference between N and 2N
     double analyticLargest = 0;            // the one-axis sinusoid truth's largest distance from 1/2
 };
 

@@ -13,12 +13,6 @@ const char* pathName(Path path) {
     return path == Path::Hardware ? "hardware" : "shader";
 }
 
-std::string Method::id() const {
-    std::string s = name;
-    for (char& ch : s) ch = ch == ' ' ? '-' : char(std::tolower(static_cast<unsigned char>(ch)));
-    return std::string(path == Path::Hardware ? "hw-" : "shader-") + s;
-}
-
 std::vector<Method> filterMethods(bool anisotropy) {
     const GLenum filters[] = {GL_NEAREST,
                               GL_LINEAR,

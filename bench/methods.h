@@ -22,8 +22,7 @@ struct Method {
     std::string name;  // as the report shows it: "LINEAR_MIPMAP_LINEAR", "aniso 4x", "trilinear 2x2"
     Path path = Path::Hardware;
     Sampler sampler;
-    int supersample = 1;     // k: k x k samples a pixel
-    std::string id() const;  // for files: "hw-linear_mipmap_linear", "shader-ss2x2"
+    int supersample = 1;  // k: k x k samples a pixel
 };
 
 const char* pathName(Path path);  // "hardware", "shader"

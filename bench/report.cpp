@@ -38,28 +38,52 @@ Results readResults(const std::string& dir) {
         return readTextFile(path, size_t(64) << 20);
     };
     for (const char* e : {"filters", "growth", "backends"})
-        for (Row& r : parseRowsCsv(read(std::string(e) + ".csv"))) res.rows.push_back(r);
-    res.shading = parseShadingCsv(read("shading.csv"));
+        for (Row& r : parseRowsCsv(read(std::string(e) + ".csv"), dir + "/" + e + ".csv")) res.rows.push_back(r);
+    res.shading = parseShadingCsv(read("shading.csv"), dir + "/shading.csv");
     return res;
 }
 
-std::vector<Row> parseRowsCsv(const std::string& csv) {
-    std::vector<Row> rows;
+CsvLines::CsvLines(const std::string& csv, const std::string& path, size_t count) : path_(path) {
     std::istringstream in(csv);
     std::string line;
     std::getline(in, line);  // the header
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
+    for (int number = 2; std::getline(in, line); ++number) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        Line l{number, {}};
         std::stringstream fields(line);
-        for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-        if (f.size() != 19) throw Error("bench: a results line has " + std::to_string(f.size()) + " fields: " + line);
+        for (std::string x; std::getline(fields, x, ',');) l.fields.push_back(x);
+        if (l.fields.size() != count)
+            throw Error(where(path, number) + std::to_string(l.fields.size()) + " fields, not " +
+                        std::to_string(count));
+        lines_.push_back(l);
+    }
+}
+
+double CsvLines::number(size_t line, size_t field) const {
+    const std::string& x = lines_[line].fields[field];
+    try {
+        size_t used = 0;
+        double v = std::stod(x, &used);
+        if (used == x.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw Error(where(path_, lines_[line].number) + "field " + std::to_string(field + 1) + " is not a number: '" + x +
+                "'");
+}
+
+std::vector<Row> parseRowsCsv(const std::string& csv, const std::string& path) {
+    std::vector<Row> rows;
+    CsvLines lines(csv, path, 19);
+    for (size_t i = 0; i < lines.size(); ++i) {
+        auto text = [&](size_t k) { return lines.text(i, k); };
+        auto number = [&](size_t k) { return lines.number(i, k); };
         Row r;
-        r.experiment = f[0], r.scene = f[1], r.texture = f[2], r.size = std::stoi(f[3]), r.backend = f[4];
-        r.method = f[5], r.path = f[6];
+        r.experiment = text(0), r.scene = text(1), r.texture = text(2), r.size = int(number(3)), r.backend = text(4);
+        r.method = text(5), r.path = text(6);
         double* numbers[] = {&r.rmse, &r.largest, &r.flicker, &r.contrast, &r.truthContrast,
                              &r.ssim, &r.fetches, &r.ms,      &r.gpuMs,    &r.truthConvergence};
-        for (int i = 0; i < 10; ++i) *numbers[i] = std::stod(f[size_t(7 + i)]);
-        r.nonFinite = std::stol(f[17]), r.pareto = f[18] == "1";
+        for (size_t k = 0; k < 10; ++k) *numbers[k] = number(7 + k);
+        r.nonFinite = long(number(17)), r.pareto = number(18) != 0;
         rows.push_back(r);
     }
     return rows;
@@ -110,10 +134,12 @@ std::string summaryMarkdown(const Results& res, const RunInfo& info) {
     md += "## Lab 1: filters\n\n";
     md += format(
         "- **Ground truth**: the box integral over each pixel of the bilinear level-0 texture, in double "
-        "precision, with N x N and 2N x 2N stratified samples. The largest RMSE between the two over all "
-        "cases is %.2e; the tolerance is %.2e (half an 8-bit step), so %s. Errors closer than the tolerance are shown "
-        "as ties (=).\n",
-        convergence, kTruthTolerance, convergence <= kTruthTolerance ? "every truth is accepted" : "SOME TRUTH IS NOT");
+        "precision, sampled at the centres of an Nx x Ny grid of cells and again of a 2Nx x 2Ny one. The largest "
+        "RMSE between the two over all cases is %.2e; the tolerance is %.2e (half an 8-bit step), so %s. The "
+        "largest difference in one channel of one pixel is %.2e (%.2f of an 8-bit step). An error within the "
+        "tolerance of the first of a rank shares its rank (=).\n",
+        convergence, kTruthTolerance, convergence <= kTruthTolerance ? "every truth is accepted" : "SOME TRUTH IS NOT",
+        res.truthLargest, res.truthLargest * 255);
     md += format(
         "- **Analytic check**: at 8 texels a pixel the sinusoid's box average is exactly 1/2; the truth of "
         "one-axis/sinusoid is at most %.2e from it.\n",

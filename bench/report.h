@@ -9,8 +9,27 @@
 
 namespace texmap::bench {
 
-std::string rowsCsv(const std::vector<Row>& rows);      // with a header line
-std::vector<Row> parseRowsCsv(const std::string& csv);  // what rowsCsv wrote
+std::string rowsCsv(const std::vector<Row>& rows);  // with a header line
+// What rowsCsv wrote; `path` names the file in an Error for a bad line.
+std::vector<Row> parseRowsCsv(const std::string& csv, const std::string& path = "results");
+
+// The lines of a CSV after its header, split at commas, each `count` fields
+// long; Error "path:line: ..." for a line that is not.
+class CsvLines {
+  public:
+    CsvLines(const std::string& csv, const std::string& path, size_t count);
+    size_t size() const { return lines_.size(); }
+    const std::string& text(size_t line, size_t field) const { return lines_[line].fields[field]; }
+    double number(size_t line, size_t field) const;  // Error naming the file and line if it is not one
+
+  private:
+    struct Line {
+        int number;
+        std::vector<std::string> fields;
+    };
+    std::string path_;
+    std::vector<Line> lines_;
+};
 
 struct RunInfo {
     std::string command;  // as typed, for the summary

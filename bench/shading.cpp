@@ -13,10 +13,16 @@
 #include "methods.h"
 #include "mirror_reference.h"
 #include "renderer.h"
+#include "report.h"
 
 namespace texmap::bench {
 
-static const int kMostBounces = 8;  // lab 4's largest `bounces`
+// Lab 4's largest `bounces`, as its parameter allows.
+static int mostBounces() {
+    for (const LabParam& p : findLab("04-diamond").params)
+        if (p.name == "bounces") return int(p.hi);
+    throw Error("bench: lab 04-diamond has no `bounces` parameter");
+}
 
 static std::vector<int> growthSizes(bool quick) {
     return quick ? std::vector<int>{32, 64} : std::vector<int>{128, 256, 512, 1024};
@@ -26,7 +32,7 @@ int shadingUnits(const ShadingOptions& o) {
     int n = 0;
     for (const std::string& id : o.labs) {
         n += findLab(id).lastStep() + int(growthSizes(o.quick).size());
-        if (id == "04-diamond") n += kMostBounces + 1;
+        if (id == "04-diamond") n += mostBounces() + 1;
     }
     return n;
 }
@@ -97,7 +103,7 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
             if (o.quick) resize(scene, 48);
             std::vector<Image> pictures;
             std::vector<ShadingRow> counted;
-            for (int b = 0; b <= kMostBounces; ++b) {
+            for (int b = 0, most = mostBounces(); b <= most; ++b) {
                 scene.params["bounces"].value = b;
                 counted.push_back(measure("bounces", scene, name, lab, programs, 4, o));
                 Scene floatScene = scene;
@@ -130,23 +136,18 @@ std::string shadingCsv(const std::vector<ShadingRow>& rows) {
     return out;
 }
 
-std::vector<ShadingRow> parseShadingCsv(const std::string& csv) {
+std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::string& path) {
     std::vector<ShadingRow> rows;
-    std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line);  // the header
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::stringstream fields(line);
-        for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-        if (f.size() != 17) throw Error("bench: a shading line has " + std::to_string(f.size()) + " fields: " + line);
+    CsvLines lines(csv, path, 17);
+    for (size_t i = 0; i < lines.size(); ++i) {
+        auto integer = [&](size_t k) { return long(lines.number(i, k)); };
         ShadingRow r;
-        r.experiment = f[0], r.lab = f[1], r.scene = f[2];
-        r.step = std::stoi(f[3]), r.size = std::stoi(f[4]), r.height = std::stoi(f[5]), r.bounces = std::stoi(f[6]);
-        r.pixels = std::stol(f[7]), r.masked = std::stol(f[8]), r.largest = std::stoi(f[9]);
-        r.mean = std::stod(f[10]), r.overOne = std::stol(f[11]), r.nonFinite = std::stol(f[12]);
-        r.schlickVsExact = std::stoi(f[13]), r.againstMostBounces = std::stod(f[14]);
-        r.ms = std::stod(f[15]), r.gpuMs = std::stod(f[16]);
+        r.experiment = lines.text(i, 0), r.lab = lines.text(i, 1), r.scene = lines.text(i, 2);
+        r.step = int(integer(3)), r.size = int(integer(4)), r.height = int(integer(5)), r.bounces = int(integer(6));
+        r.pixels = integer(7), r.masked = integer(8), r.largest = int(integer(9));
+        r.mean = lines.number(i, 10), r.overOne = integer(11), r.nonFinite = integer(12);
+        r.schlickVsExact = int(integer(13)), r.againstMostBounces = lines.number(i, 14);
+        r.ms = lines.number(i, 15), r.gpuMs = lines.number(i, 16);
         rows.push_back(r);
     }
     return rows;

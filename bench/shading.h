@@ -39,7 +39,7 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& options);
 int shadingUnits(const ShadingOptions& options);  // the rows it will report, for the progress bar
 
 std::string shadingCsv(const std::vector<ShadingRow>& rows);
-std::vector<ShadingRow> parseShadingCsv(const std::string& csv);  // what shadingCsv wrote
+std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::string& path);  // what shadingCsv wrote
 std::string shadingMarkdown(const std::vector<ShadingRow>& rows);
 // gnuplot lines and their data files (name -> text) for the bounces plot
 // and time against pixels.

@@ -46,7 +46,7 @@ void PlaneView::corners(int c, int r, glm::dvec2 out[4]) const {
 
 void PlaneView::derivatives(double x, double y, glm::dvec2& dx, glm::dvec2& dy) const {
     // The mapping is a ratio of linear functions: central differences over a
-    // small step are exact to rounding.
+    // thousandth of a pixel are off by about 1e-6 of the derivative.
     const double h = 1e-3;
     glm::dvec2 a, b, c, d;
     texelAt(x - h, y, a), texelAt(x + h, y, b), texelAt(x, y - h, c), texelAt(x, y + h, d);

@@ -248,9 +248,9 @@ struct Runner {
     // Everything the picture at the scene's size depends on, for the readout.
     std::string shownKey() const {
         Camera c = moved ? orbit->camera() : scene->camera;
-        std::string key =
-            stem() + format("|%d|%d|%d|%g %g %g|%g %g %g|%g", step, program->builds(), int(program->error().empty()),
-                            c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.fovyDegrees);
+        std::string key = stem() + format("|%d|%d|%d|%.9g %.9g %.9g|%.9g %.9g %.9g|%.9g", step, program->builds(),
+                                          int(program->error().empty()), c.eye.x, c.eye.y, c.eye.z, c.target.x,
+                                          c.target.y, c.target.z, c.fovyDegrees);
         for (const TextureDesc& t : scene->textures) {
             Sampler s = renderer->sampler(t.name);
             key += format("|%s %d %d %d %d %g %g", t.name.c_str(), s.minFilter, s.magFilter, s.wrapS, s.wrapT,

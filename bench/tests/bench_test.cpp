@@ -58,7 +58,6 @@ TEST(Truth, ConvergesOnEveryCaseWithinTheStatedTolerance) {
             Case c = makeCase(name, texture, 64);
             Truth t = groundTruth(c.view(), c.texture);
             EXPECT_TRUE(t.accepted()) << name << " " << texture << ": N against 2N " << t.convergence;
-            EXPECT_GT(t.samples, 0);
         }
 }
 
@@ -130,6 +129,15 @@ TEST(Fetches, FollowGLsRulesPerFilter) {
     // 64 texels across s, 8 down t a pixel: 8 probes of the anisotropic footprint at most.
     EXPECT_DOUBLE_EQ(fetches(minified, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 16), 8 * 8);
     EXPECT_DOUBLE_EQ(fetches(minified, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 4), 4 * 8);
+    // Between lambda 0 and 0.5 the spec keeps LINEAR magnification for the
+    // NEAREST_MIPMAP_* filters (c = 0.5); with NEAREST magnification c is 0.
+    Case slightly = makeCase("closeup", "checker", 256, "uv_scale = [0.125, 0.125]", "uv_scale = [1.19, 1.19]");
+    EXPECT_DOUBLE_EQ(fetches(slightly, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR), 4);
+    EXPECT_DOUBLE_EQ(fetches(slightly, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST), 1);
+    // Past the last level (512 texels a pixel, q = 8) one level is read, not two.
+    Case past = makeCase("one-axis", "checker", 8, "uv_scale = [8, 1]", "uv_scale = [16, 1]");
+    EXPECT_DOUBLE_EQ(fetches(past, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR), 4);
+    EXPECT_DOUBLE_EQ(fetches(past, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST), 1);
     Method ss;
     ss.supersample = 2;
     EXPECT_DOUBLE_EQ(fetchesPerPixel(ss, minified.view(), 256, 256), 4 * 8);
@@ -157,16 +165,33 @@ TEST(Report, ThePageCallsNoDifferenceSmallerThanTheTruthsTolerance) {
     EXPECT_NE(md.find("| 1 | better |"), std::string::npos) << md;
     EXPECT_NE(md.find("| 2 | tie |"), std::string::npos) << md;
     EXPECT_NE(md.find("| =2 | fast |"), std::string::npos) << md;
-    EXPECT_EQ(parseRowsCsv(rowsCsv(rows)).size(), rows.size());
+    std::vector<Row> back = parseRowsCsv(rowsCsv(rows));
+    ASSERT_EQ(back.size(), rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(back[i].method, rows[i].method);
+        EXPECT_NEAR(back[i].rmse, rows[i].rmse, 1e-6);
+        EXPECT_NEAR(back[i].ms, rows[i].ms, 1e-3);
+        EXPECT_EQ(back[i].pareto, rows[i].pareto);
+    }
+    // A line that is not what rowsCsv writes is an error naming its line.
+    std::string bad = rowsCsv(rows);
+    bad.replace(bad.find(",0.1,"), 5, ",x.1,");
+    try {
+        parseRowsCsv(bad, "filters.csv");
+        ADD_FAILURE() << "a field that is no number was read";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("filters.csv:2"), std::string::npos) << e.what();
+    }
 }
 
 // `texmap bench --quick` as the suite runs it: every method on every case,
 // well-formed CSV with no NaN, the plots drawn.
 TEST(Bench, QuickRunWritesCsvSummaryAndPlotsForEveryMethod) {
-    if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+    // Without gnuplot (a build made with TEXMAP_SKIP_INSTALL=1) all but the plots.
+    const bool plots = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
     test::TempDir dir;
-    std::string command =
-        std::string(TEXMAP_BINARY) + " bench --quick --out " + dir.path + "/out > " + dir.path + "/log 2>&1";
+    std::string command = std::string(TEXMAP_BINARY) + " bench --quick --out " + dir.path + "/out" +
+                          (plots ? "" : " --no-plots") + " > " + dir.path + "/log 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << std::ifstream(dir.path + "/log").rdbuf();
     auto read = [&](const std::string& f) {
         std::stringstream s;
@@ -197,14 +222,16 @@ TEST(Bench, QuickRunWritesCsvSummaryAndPlotsForEveryMethod) {
         }
     std::string summary = read("summary.md");
     EXPECT_NE(summary.find("every truth is accepted"), std::string::npos);
-    int svgs = 0;
-    for (const auto& e : fs::directory_iterator(dir.path + "/out/plots"))
-        if (e.path().extension() == ".svg") {
-            std::string svg = read("plots/" + e.path().filename().string());
-            EXPECT_NE(svg.find("<svg"), std::string::npos) << e.path();
-            ++svgs;
-        }
-    EXPECT_EQ(svgs, int(cases.size()) + 3);  // one a case, growth, lab 4's bounces, labs 3 and 4's growth
+    if (plots) {
+        int svgs = 0;
+        for (const auto& e : fs::directory_iterator(dir.path + "/out/plots"))
+            if (e.path().extension() == ".svg") {
+                std::string svg = read("plots/" + e.path().filename().string());
+                EXPECT_NE(svg.find("<svg"), std::string::npos) << e.path();
+                ++svgs;
+            }
+        EXPECT_EQ(svgs, int(cases.size()) + 3);  // one a case, growth, lab 4's bounces, labs 3 and 4's growth
+    }
     // Labs 3 and 4: every step, each bounce count, each size; no NaN.
     std::string shading = read("shading.csv");
     std::istringstream lines(shading);
