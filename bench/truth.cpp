@@ -77,7 +77,6 @@ Picture boxIntegral(const PlaneView& view, const Image& texture, int n) {
 Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOptions& o) {
     Truth truth;
     Picture coarse = emptyPicture(view), fine = emptyPicture(view);
-    std::vector<long> samples(size_t(view.height()), 0);
     forRows(view.height(), [&](int r) {
         for (int c = 0; c < view.width(); ++c) {
             if (!view.covers(c, r)) continue;
@@ -94,7 +93,6 @@ Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOption
             coarse.covered[at] = fine.covered[at] = 1;
             coarse.rgb[at] = pixelIntegral(view, texture, c, r, nx, ny);
             fine.rgb[at] = pixelIntegral(view, texture, c, r, 2 * nx, 2 * ny);
-            samples[size_t(r)] += 5L * nx * ny;
         }
     });
     double sum = 0;
@@ -106,7 +104,6 @@ Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOption
             truth.largest = std::max({truth.largest, d.x, d.y, d.z});
         }
     truth.convergence = count ? std::sqrt(sum / double(count)) : 0;
-    for (long s : samples) truth.samples += s;
     truth.picture = std::move(fine);
     return truth;
 }

@@ -46,7 +46,6 @@ struct Truth {
     Picture picture;         // the 2N estimate
     double convergence = 0;  // RMSE between the N and 2N estimates
     double largest = 0;      // their largest difference in one channel
-    long samples = 0;        // samples taken, both estimates
     bool accepted() const { return convergence <= kTruthTolerance; }
 };
 

@@ -447,7 +447,8 @@ struct Runner {
             int width, height;
             window.framebufferSize(width, height);
             if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, framesToDraw = 3;
-            if (readout->update(shownKey(), [this] { return shown(); })) framesToDraw = 2;
+            // Only where a layer added a measure: the key is a string built each turn.
+            if (readout->active() && readout->update(shownKey(), [this] { return shown(); })) framesToDraw = 2;
             if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
             framesToDraw--;
             updateGolden();
