@@ -78,8 +78,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   target_compile_definitions(texmap PRIVATE TEXMAP_HAVE_BENCH)
 endif()
 
-# Tests that drive the real program: the runner window, Gradescope, mutants.
-foreach(test runner_test delivery_test platform_test)
+# Tests that drive the real program: the runner window, Gradescope, mutants, render.
+foreach(test runner_test delivery_test platform_test grade_test)
   if(TARGET ${test})
     target_compile_definitions(${test} PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
     add_dependencies(${test} texmap)

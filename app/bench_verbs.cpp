@@ -73,6 +73,7 @@ static double floorSeconds() {
         double seconds = -1;
         try {
             auto t0 = Clock::now();
+            preferQuickCompiles();  // as the grader's workers compile
             auto context = createHeadless();
             for (const TestPlan& plan : loadPlans(projectRoot())) {
                 if (!chosen(plan.lab)) continue;

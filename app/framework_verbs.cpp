@@ -54,6 +54,7 @@ static int render(const RenderOptions& o) {
     GradedRender g = gradedRender(*lab, o.args.back(), o.step);
     const Scene& scene = g.scene;
     const int step = g.step;
+    preferQuickCompiles();  // one picture, drawn once
     auto context = createHeadless(parseBackend(o.backend));
     // For the file written at the end (and any picture the scene reads), while
     // the program compiles: after the context, as the loader opens its driver too.

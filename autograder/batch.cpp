@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "context.h"
 #include "error.h"
 #include "files.h"
 #include "formats.h"
@@ -104,7 +105,8 @@ BatchSummary gradeAll(const BatchOptions& o) {
         if (e.is_directory() && !e.is_symlink()) students.push_back(e.path().filename().string());
     std::sort(students.begin(), students.end());
     std::string grader = graderKey();
-    startLoadingImageFiles();  // once here, inherited by every student's grader
+    loadDriver(parseBackend(o.grade.backend));  // once here, not in each worker
+    startLoadingImageFiles();                   // once here, inherited by every student's grader
     prepareFunctionCases();    // once here, not once per student
     BatchSummary summary;
     std::map<pid_t, std::string> running;

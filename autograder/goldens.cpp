@@ -101,6 +101,7 @@ static void writeEnvelope(const GradedRender& g, const Lab& lab, ProgramCache& p
 }
 
 int makeGoldens(const std::string& backend, const std::vector<std::string>& labs) {
+    preferQuickCompiles();  // as the grader compiles what it compares with them
     auto context = createHeadless(parseBackend(backend));
     int count = 0;
     for (const TestPlan& plan : loadPlans(projectRoot())) {

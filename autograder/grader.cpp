@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 
+#include "context.h"
 #include "error.h"
 #include "image.h"
 #include "submission.h"
@@ -278,6 +279,9 @@ GradeResult gradeFromJson(const nlohmann::json& j) {
 
 GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options) {
     auto t0 = Clock::now();
+    // Before OpenImageIO's loader thread (the dynamic loader takes one library
+    // at a time): each worker forked below then finds the driver loaded.
+    loadDriver(parseBackend(options.backend));
     // Opened once here, while the plans and files are read, and inherited by
     // every worker: each image worker opening it again would pay each time.
     startLoadingImageFiles();

@@ -54,6 +54,7 @@ class Worker {
 
     [[noreturn]] void run(size_t from, size_t to) {
         try {
+            preferQuickCompiles();  // one small picture a scene: compiling is the cost
             context_ = createHeadless(parseBackend(options_.backend));
         } catch (const Error& e) {
             send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});

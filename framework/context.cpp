@@ -1,5 +1,7 @@
 #include "context.h"
 
+#include <cstdlib>
+
 #include "error.h"
 #include "gl.h"
 
@@ -58,6 +60,19 @@ std::unique_ptr<HeadlessContext> createHeadless(Backend backend) {
         }
     }
     throw Error("no headless OpenGL backend works here:" + reasons);
+}
+
+void preferQuickCompiles() {
+    setenv("GALLIVM_PERF", "nopt", 0);
+}
+
+void loadDriver(Backend backend) {
+    if (backend != Backend::OSMesa && backend != Backend::Auto) return;
+    try {
+        openOSMesaLibrary();
+    } catch (const Error&) {
+        // Auto goes on to EGL; an explicit OSMesa says why when its context is made.
+    }
 }
 
 BackendReport probeBackend(Backend backend) {

@@ -46,6 +46,21 @@ class HeadlessContext {
 // OSMesa, then EGL, then a hidden window. Throws Error saying why each failed.
 std::unique_ptr<HeadlessContext> createHeadless(Backend backend = Backend::Auto);
 
+// For processes that compile many programs and draw each a few times at a
+// small size (grading, goldens, `render`): llvmpipe skips LLVM's optimisation
+// passes and compiles with its fastest code generator (GALLIVM_PERF=nopt), a
+// third off a cold grade. Every golden comes out byte-identical either way on
+// Mesa 22.3; a test keeps checking that. Call before the first context is
+// made; a GALLIVM_PERF already set is kept (set it empty for the default).
+// The window and the frame-time benchmarks do not call it: they draw a lot.
+void preferQuickCompiles();
+
+// Opens the backend's driver library without making a context, so that
+// processes forked afterwards (grading workers) share the one load instead of
+// each paying for it (libOSMesa brings LLVM: about 60 ms). Starts no thread.
+// Only OSMesa is opened ahead; for the others this does nothing.
+void loadDriver(Backend backend);
+
 // For `texmap info`: each concrete backend, and whether it works here.
 struct BackendReport {
     Backend backend;
@@ -57,6 +72,7 @@ BackendReport probeBackend(Backend backend);
 
 // Backend files implement these; nothing else includes a backend header.
 std::unique_ptr<HeadlessContext> createOSMesaContext();
+void openOSMesaLibrary();  // throws Error where there is none
 std::unique_ptr<HeadlessContext> createEGLContext();
 std::unique_ptr<HeadlessContext> createWindowContext();
 

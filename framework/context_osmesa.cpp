@@ -87,6 +87,10 @@ class OSMesaContext final : public HeadlessContext {
 
 }  // namespace
 
+void openOSMesaLibrary() {
+    openLibrary();
+}
+
 std::unique_ptr<HeadlessContext> createOSMesaContext() {
     return std::make_unique<OSMesaContext>();
 }

@@ -1,12 +1,13 @@
-// Whole-submission grading: the solution earns full marks on every backend
-// and with llvmpipe's narrower vector path; the shipped stubs grade without
-// a crash and score low.
+// Whole-submission grading: the solution earns full marks on every backend,
+// with llvmpipe's narrower vector path and with LLVM's optimisations on; the
+// shipped stubs grade without a crash and score low.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 #include "grader.h"
 #include "grader_test_util.h"
+#include "image.h"
 
 namespace texmap {
 namespace {
@@ -42,6 +43,33 @@ TEST(SolutionGrade, EarnsFullMarksWith128BitVectors) {
     unsetenv("LP_NATIVE_VECTOR_WIDTH");
     EXPECT_NE(r.renderer.find("128 bits"), std::string::npos) << r.renderer;
     EXPECT_EQ(r.score(), r.maxScore()) << failures(r);
+}
+
+// The grader and `texmap goldens` compile with llvmpipe's quick code
+// generator (preferQuickCompiles); a student's window compiles optimised
+// code. An empty GALLIVM_PERF keeps every optimisation. The cache is off in
+// both: it may not tell the two kinds of code apart.
+TEST(SolutionGrade, EarnsFullMarksWithLLVMsOptimisationsOn) {
+    setenv("GALLIVM_PERF", "", 1);
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/solutions", GradeOptions{});
+    unsetenv("GALLIVM_PERF");
+    unsetenv("MESA_SHADER_CACHE_DISABLE");
+    EXPECT_EQ(r.score(), r.maxScore()) << failures(r);
+}
+
+TEST(QuickCompiles, DrawTheSamePixelsAsOptimisedCode) {
+    // Each lab's heaviest step (its last), in two processes: bit for bit.
+    test::TempDir dir;
+    for (const char* scene : {"01-filters plane", "02-faces seam", "03-mirror cube-map", "04-diamond diamond"}) {
+        std::string render = std::string(" MESA_SHADER_CACHE_DISABLE=true ") + TEXMAP_BINARY + " render " + scene +
+                             " --solution -o " + dir.path;
+        ASSERT_EQ(test::run("GALLIVM_PERF=nopt" + render + "/quick.png"), 0) << scene;
+        ASSERT_EQ(test::run("GALLIVM_PERF=" + render + "/optimised.png"), 0) << scene;
+        Image quick = loadImage(dir.path + "/quick.png"), optimised = loadImage(dir.path + "/optimised.png");
+        ASSERT_EQ(quick.pixels.size(), optimised.pixels.size()) << scene;
+        EXPECT_TRUE(quick.pixels == optimised.pixels) << scene;
+    }
 }
 
 TEST(SolutionGrade, ALodShiftReachesTheRenderedImages) {
