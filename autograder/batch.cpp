@@ -107,7 +107,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
     std::string grader = graderKey();
     loadDriver(parseBackend(o.grade.backend));  // once here, not in each worker
     startLoadingImageFiles();                   // once here, inherited by every student's grader
-    prepareFunctionCases();    // once here, not once per student
+    prepareFunctionCases();                     // once here, not once per student
     BatchSummary summary;
     std::map<pid_t, std::string> running;
     auto reap = [&](bool block) {
