@@ -9,7 +9,9 @@
 // Then, as idiff does: a pixel fails above `fail`; the image fails when more
 // than `failPercent` % of pixels fail or any pixel exceeds `hardFail`.
 #pragma once
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "image.h"
 
@@ -33,6 +35,38 @@ bool passes(const ImageComparison& c, double failPercent, double hardFail);
 // "0.12% (allowed: 0.10%)", with enough digits that a failing share never
 // prints equal to its limit.
 std::string percentAgainstLimit(double share, double limit);
+
+// Which known mistake's recorded image a failed picture matches best
+// (worker.cpp): a candidate wins when `yours` passes against it as an image
+// test would (compareImages, then passes) and its mean error is below the
+// best so far, which starts at the golden's. The same verdicts as that
+// comparison, but yours is converted once and each candidate is dropped at
+// the first row that rules it out: most known mistakes differ everywhere.
+// A candidate's block means (below), recorded when its image was made,
+// rule it out without reading the image where they already show its mean
+// error cannot beat the best.
+struct ClampedPixels;
+class MistakeMatcher {
+  public:
+    MistakeMatcher(const Image& yours, double fail, double failPercent, double hardFail, double meanToBeat);
+    ~MistakeMatcher();
+    bool mayBeCloser(const std::vector<double>& candidateBlockMeans) const;  // false: it cannot win
+    bool closer(const Image& candidate);                                     // true: the new best
+    double best() const { return best_; }
+
+  private:
+    std::unique_ptr<ClampedPixels> yours_;
+    std::vector<double> blocks_;
+    double fail_, failPercent_, hardFail_, best_;
+};
+
+// The mean of R, G and B over each cell of a 4x4 grid, clamped as compared:
+// 48 numbers, row by row. Since a pixel's error is at least its difference
+// in any one channel, the mean error between two images is at least the
+// pixel-weighted sum, over the cells, of the largest channel difference of
+// their cell means: a bound that needs neither image's pixels.
+constexpr int kBlockGrid = 4;
+std::vector<double> blockMeans(const Image& image);
 
 // |yours - golden| * gain, clamped, RGB: the report's difference image.
 Image differenceImage(const Image& yours, const Image& golden, float gain);

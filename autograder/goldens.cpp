@@ -62,8 +62,13 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
                 Image image = renderGraded(g, lab, programs);
                 GoldenImages golden = loadGolden(g);
                 if (passes(compareImages(image, golden.low, golden.high, t.fail), t.failPercent, t.hardFail)) continue;
-                saveImage(image, mistakeImagePath(lab.id, m.name, t));
+                std::string path = mistakeImagePath(lab.id, m.name, t);
+                saveImage(image, path);
                 sig["fails"].push_back(t.id());
+                // Of the file as a grader will read it (8 bits), rounded to 6 decimals.
+                nlohmann::json means = nlohmann::json::array();
+                for (double v : blockMeans(loadImage(path))) means.push_back(std::round(v * 1e6) / 1e6);
+                sig["blocks"][t.id()] = means;
                 count++;
                 continue;
             }

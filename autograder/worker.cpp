@@ -225,12 +225,15 @@ class Worker {
     // than the golden; empty if none.
     std::string matchImageMistake(const Image& yours, const ImageComparison& againstGolden, const TestSpec& s) {
         std::string best;
-        double bestMean = againstGolden.meanError;
+        MistakeMatcher matcher(yours, s.fail, s.failPercent, s.hardFail, againstGolden.meanError);
         for (auto& [name, sig] : signatures_.items()) {
             std::string path = mistakeImagePath(lab_.id, name, s);
             if (!fs::is_regular_file(path)) continue;
-            ImageComparison c = compareImages(yours, loadImage(path), s.fail);
-            if (passes(c, s.failPercent, s.hardFail) && c.meanError < bestMean) best = name, bestMean = c.meanError;
+            auto blocks = sig.find("blocks");  // absent in signatures made before them: read every image
+            if (blocks != sig.end() && blocks->contains(s.id()) &&
+                !matcher.mayBeCloser((*blocks)[s.id()].get<std::vector<double>>()))
+                continue;
+            if (matcher.closer(loadImage(path))) best = name;
         }
         return best;
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace texmap {
 namespace {
@@ -104,6 +105,73 @@ TEST(Compare, SizeMismatchFails) {
     ImageComparison c = compareImages(small, triangle(0), 0.02);
     EXPECT_TRUE(c.sizeMismatch);
     EXPECT_FALSE(passes(c, 100, 1e9));
+}
+
+// A picture of `kind` with noise: the candidates a failed picture is matched with.
+Image picture(int kind, std::mt19937& random, float noise, float redOffset = 0) {
+    std::uniform_real_distribution<float> jitter(-noise, noise);
+    Image image(40, 30, 4, true);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            float v = kind == 0   ? float(x) / 40
+                      : kind == 1 ? float(y) / 30
+                      : kind == 2 ? float((x / 5 + y / 5) % 2)
+                                  : 0.5f;
+            float p[4] = {v + redOffset + jitter(random), v * 0.5f + jitter(random), 1 - v + jitter(random), 1};
+            image.set(x, y, p);
+        }
+    return image;
+}
+
+// The matcher picks what comparing each candidate in full picks (passes, and
+// the smallest mean error below the golden's), and its block bound never
+// rules out a candidate that would have won.
+TEST(MistakeMatcher, PicksWhatTheFullComparisonPicksAndItsBoundIsSafe) {
+    std::mt19937 random(7);
+    int ruledOut = 0, cases = 0, matched = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        Image yours = picture(trial % 4, random, 0.004f);
+        std::vector<Image> candidates;
+        // Every third trial has no candidate of its own kind: none may win.
+        for (int k = 0; k < 8; ++k) {
+            int kind = trial % 3 ? k % 4 : (trial % 4 + 1 + k % 3) % 4;
+            // A uniform shift in red: a mean error the bound sees almost whole.
+            candidates.push_back(picture(kind, random, k < 4 ? 0.004f : 0.03f, k < 4 ? 0.01f : 0));
+        }
+        const double fail = 0.02, failPercent = 5, hardFail = 0.2, golden = 0.012 + 0.01 * (trial % 5);
+        int expected = -1;
+        double best = golden;
+        for (size_t k = 0; k < candidates.size(); ++k) {
+            ImageComparison c = compareImages(yours, candidates[k], fail);
+            if (passes(c, failPercent, hardFail) && c.meanError < best) expected = int(k), best = c.meanError;
+        }
+        MistakeMatcher matcher(yours, fail, failPercent, hardFail, golden),
+            unbounded(yours, fail, failPercent, hardFail, golden);
+        int picked = -1, pickedUnbounded = -1;
+        for (size_t k = 0; k < candidates.size(); ++k, ++cases) {
+            bool may = matcher.mayBeCloser(blockMeans(candidates[k]));
+            ruledOut += !may;
+            if (may && matcher.closer(candidates[k])) picked = int(k);
+            if (unbounded.closer(candidates[k])) pickedUnbounded = int(k);
+        }
+        EXPECT_EQ(picked, expected) << "trial " << trial;
+        EXPECT_EQ(pickedUnbounded, expected) << "trial " << trial;
+        if (expected >= 0) {
+            EXPECT_DOUBLE_EQ(matcher.best(), best);
+            matched++;
+        }
+    }
+    EXPECT_GE(matched, 10) << "too few trials where a candidate wins";
+    EXPECT_LE(matched, 30) << "too few trials where none does";
+    EXPECT_GT(ruledOut, cases / 2) << "the bound rules out too little to be worth reading";
+}
+
+TEST(MistakeMatcher, NaNInYoursIsNeverRuledOutUnreadAndNeverMatches) {
+    Image yours = triangle(0), candidate = triangle(0);
+    yours.pixels[5] = NAN;
+    MistakeMatcher matcher(yours, 0.02, 100, 1e9, 1.0);
+    EXPECT_TRUE(matcher.mayBeCloser(blockMeans(candidate)));
+    EXPECT_FALSE(matcher.closer(candidate));
 }
 
 }  // namespace
