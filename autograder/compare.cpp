@@ -9,7 +9,7 @@
 
 namespace texmap {
 
-// ClampedPixels as float RGBA rows, top first, each finite value clamped to [0, 1]
+// Pixels as float RGBA rows, top first, each finite value clamped to [0, 1]
 // as the display and the 8-bit goldens clamp it (a highlight over 1 is white,
 // not an error); NaN and infinity kept, to be counted.
 struct ClampedPixels {
@@ -91,7 +91,7 @@ ImageComparison compareImages(const Image& yours, const Image& low, const Image&
 
 namespace {
 
-// The cells of the grid: [from, to) in x or y for cell i of n over size.
+// Where cell i of the grid starts along a side of `size` pixels (cell i ends where i + 1 starts).
 int cellStart(int i, int size) {
     return i * size / kBlockGrid;
 }
@@ -152,7 +152,7 @@ bool MistakeMatcher::mayBeCloser(const std::vector<double>& candidate) const {
 bool MistakeMatcher::closer(const Image& candidate) {
     const ClampedPixels& a = *yours_;
     ClampedPixels b(candidate);
-    if (a.w != b.w || a.h != b.h) return false;
+    if (a.w != b.w || a.h != b.h || a.w == 0 || a.h == 0) return false;  // as passes() says of them
     const double pixels = double(a.w) * a.h;
     double sum = 0;
     long failed = 0;
