@@ -113,21 +113,24 @@ const TestResult& byId(const GradeResult& r, const std::string& id) {
 TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     test::PrivateRoot root("01-filters", kThreeTests);
     test::TempDir sub;
-    // llvmpipe ends any one loop after 65535 rounds, so a shader cannot hang
-    // it for ever; 64 such loops per pixel in bilinear, which only closeup
-    // uses, run for minutes, as an endless loop would on a GPU.
+    // llvmpipe ends a loop after 65535 rounds, so a shader cannot hang it for
+    // ever; 65535 rounds of 64 dependent sines per pixel in bilinear, which
+    // only closeup uses, run for minutes, as an endless loop would on a GPU.
+    // One loop with a long body: 64 loops of one sine each took minutes only
+    // with LLVM's optimisations on, and 2.6 s with the quick code generator
+    // the grader uses, so their time was the optimiser's, not the loops'.
     test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
         size_t at = text.find("vec4 sampleBilinear(");
         ASSERT_NE(at, std::string::npos);
-        text.insert(
-            at,
-            "float spin(float s) {\n    float a = 0.0;\n    for (int k = 0; k < 65535; ++k) a += sin(float(k) * s + "
-            "a);\n"
-            "    return a;\n}\n#define SPIN4 acc += spin(uv.y + acc); acc += spin(uv.x + acc); acc += spin(acc); "
-            "acc += spin(acc + 1.0);\n#define SPIN16 SPIN4 SPIN4 SPIN4 SPIN4\n");
+        text.insert(at,
+                    "#define SIN4 a = sin(a + s); a = sin(a * 1.5); a = sin(a + 0.25); a = sin(a - s);\n"
+                    "#define SIN16 SIN4 SIN4 SIN4 SIN4\n"
+                    "float spin(float s) {\n    float a = s;\n"
+                    "    for (int k = 0; k < 65535; ++k) {\n        SIN16 SIN16 SIN16 SIN16\n    }\n"
+                    "    return a;\n}\n");
         at = text.find("    ivec2 size = levelSize(t, level);\n    vec2 a = uv");
         ASSERT_NE(at, std::string::npos);
-        text.insert(at, "    float acc = 0.0;\n    SPIN16 SPIN16 SPIN16 SPIN16\n    uv.x += acc * 1e-30;\n");
+        text.insert(at, "    uv.x += spin(uv.y) * 1e-30;\n");
     });
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
     ASSERT_EQ(r.tests.size(), 3u);
