@@ -142,7 +142,8 @@ bool MistakeMatcher::mayBeCloser(const std::vector<double>& candidate) const {
             bound += largest * double(cellStart(i + 1, a.w) - cellStart(i, a.w)) *
                      double(cellStart(j + 1, a.h) - cellStart(j, a.h));
         }
-    // NaN in yours makes the bound NaN, and the comparison false: read it.
+    // A NaN mean in yours drops out of std::max, so its cell bounds nothing;
+    // closer() rules such a picture out anyway.
     return !(bound / (double(a.w) * a.h) >= best_);
 }
 
@@ -165,7 +166,7 @@ bool MistakeMatcher::closer(const Image& candidate) {
             if (e > hardFail_) return false;
             if (e > fail_ && 100.0 * double(++failed) / pixels > failPercent_) return false;
         }
-        if (sum / pixels >= best_) return false;
+        if (!(sum / pixels < best_)) return false;  // as the whole comparison's `meanError < best`
     }
     best_ = sum / pixels;
     return true;

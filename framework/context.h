@@ -49,8 +49,8 @@ std::unique_ptr<HeadlessContext> createHeadless(Backend backend = Backend::Auto)
 // For processes that compile many programs and draw each a few times at a
 // small size (grading, goldens, `render`): llvmpipe skips LLVM's optimisation
 // passes and compiles with its fastest code generator (GALLIVM_PERF=nopt), a
-// third off a cold grade. Every golden comes out byte-identical either way on
-// Mesa 22.3; a test keeps checking that. Call before the first context is
+// third off a cold grade. Every golden came out byte-identical made either
+// way on Mesa 22.3, and a test compares one scene a lab. Call before the first context is
 // made; a GALLIVM_PERF already set is kept (set it empty for the default).
 // The window and the frame-time benchmarks do not call it: they draw a lot.
 void preferQuickCompiles();

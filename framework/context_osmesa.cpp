@@ -30,20 +30,28 @@ struct OSMesaApi {
 // user data, so it reaches the library through this.
 OSMesaApi api;
 
+// Whole or not at all: a library that lacks a symbol is closed again, so a
+// later call (a context after loadDriver) says what is missing once more.
 void openLibrary() {
     if (api.library) return;
+    OSMesaApi opened;
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"})
-        if ((api.library = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
-    if (!api.library) throw Error("osmesa: libOSMesa not found (Debian: libosmesa6)");
-    auto sym = [](const char* name) {
-        void* p = dlsym(api.library, name);
-        if (!p) throw Error(std::string("osmesa: libOSMesa lacks ") + name);
+        if ((opened.library = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if (!opened.library) throw Error("osmesa: libOSMesa not found (Debian: libosmesa6)");
+    auto sym = [&opened](const char* name) {
+        void* p = dlsym(opened.library, name);
+        if (!p) {
+            dlclose(opened.library);
+            throw Error(std::string("osmesa: libOSMesa lacks ") + name);
+        }
         return p;
     };
-    api.createContextAttribs = reinterpret_cast<decltype(api.createContextAttribs)>(sym("OSMesaCreateContextAttribs"));
-    api.makeCurrent = reinterpret_cast<decltype(api.makeCurrent)>(sym("OSMesaMakeCurrent"));
-    api.destroyContext = reinterpret_cast<decltype(api.destroyContext)>(sym("OSMesaDestroyContext"));
-    api.getProcAddress = reinterpret_cast<decltype(api.getProcAddress)>(sym("OSMesaGetProcAddress"));
+    opened.createContextAttribs =
+        reinterpret_cast<decltype(opened.createContextAttribs)>(sym("OSMesaCreateContextAttribs"));
+    opened.makeCurrent = reinterpret_cast<decltype(opened.makeCurrent)>(sym("OSMesaMakeCurrent"));
+    opened.destroyContext = reinterpret_cast<decltype(opened.destroyContext)>(sym("OSMesaDestroyContext"));
+    opened.getProcAddress = reinterpret_cast<decltype(opened.getProcAddress)>(sym("OSMesaGetProcAddress"));
+    api = opened;
 }
 
 GLADapiproc getProc(const char* name) {

@@ -108,7 +108,7 @@ TEST(Compare, SizeMismatchFails) {
 }
 
 // A picture of `kind` with noise: the candidates a failed picture is matched with.
-Image picture(int kind, std::mt19937& random, float noise, float redOffset = 0) {
+Image picture(int kind, std::mt19937& random, float noise, float shift = 0) {
     std::uniform_real_distribution<float> jitter(-noise, noise);
     Image image(40, 30, 4, true);
     for (int y = 0; y < image.height; ++y)
@@ -117,15 +117,29 @@ Image picture(int kind, std::mt19937& random, float noise, float redOffset = 0) 
                       : kind == 1 ? float(y) / 30
                       : kind == 2 ? float((x / 5 + y / 5) % 2)
                                   : 0.5f;
-            float p[4] = {v + redOffset + jitter(random), v * 0.5f + jitter(random), 1 - v + jitter(random), 1};
+            float p[4] = {v + shift + jitter(random), v * 0.5f + shift + jitter(random), 1 - v - shift + jitter(random),
+                          1};
             image.set(x, y, p);
         }
     return image;
 }
 
-// The matcher picks what comparing each candidate in full picks (passes, and
-// the smallest mean error below the golden's), and its block bound never
-// rules out a candidate that would have won.
+// What comparing each candidate in full picks: the first that passes with
+// the smallest mean error below `meanToBeat`; -1 for none.
+std::pair<int, double> fullPick(const Image& yours, const std::vector<Image>& candidates, double meanToBeat) {
+    int pick = -1;
+    double best = meanToBeat;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+        ImageComparison c = compareImages(yours, candidates[k], 0.02);
+        if (passes(c, 5, 0.2) && c.meanError < best) pick = int(k), best = c.meanError;
+    }
+    return {pick, best};
+}
+
+// The matcher picks what comparing each candidate in full picks, and its
+// block bound, from means rounded as texmap goldens records them, never rules
+// out a candidate that would have won: not even with the mean to beat just
+// above the winner's own.
 TEST(MistakeMatcher, PicksWhatTheFullComparisonPicksAndItsBoundIsSafe) {
     std::mt19937 random(7);
     int ruledOut = 0, cases = 0, matched = 0;
@@ -135,30 +149,29 @@ TEST(MistakeMatcher, PicksWhatTheFullComparisonPicksAndItsBoundIsSafe) {
         // Every third trial has no candidate of its own kind: none may win.
         for (int k = 0; k < 8; ++k) {
             int kind = trial % 3 ? k % 4 : (trial % 4 + 1 + k % 3) % 4;
-            // A uniform shift in red: a mean error the bound sees almost whole.
+            // A uniform shift: a mean error the bound sees almost whole.
             candidates.push_back(picture(kind, random, k < 4 ? 0.004f : 0.03f, k < 4 ? 0.01f : 0));
         }
-        const double fail = 0.02, failPercent = 5, hardFail = 0.2, golden = 0.012 + 0.01 * (trial % 5);
-        int expected = -1;
-        double best = golden;
-        for (size_t k = 0; k < candidates.size(); ++k) {
-            ImageComparison c = compareImages(yours, candidates[k], fail);
-            if (passes(c, failPercent, hardFail) && c.meanError < best) expected = int(k), best = c.meanError;
-        }
-        MistakeMatcher matcher(yours, fail, failPercent, hardFail, golden),
-            unbounded(yours, fail, failPercent, hardFail, golden);
-        int picked = -1, pickedUnbounded = -1;
-        for (size_t k = 0; k < candidates.size(); ++k, ++cases) {
-            bool may = matcher.mayBeCloser(blockMeans(candidates[k]));
-            ruledOut += !may;
-            if (may && matcher.closer(candidates[k])) picked = int(k);
-            if (unbounded.closer(candidates[k])) pickedUnbounded = int(k);
-        }
-        EXPECT_EQ(picked, expected) << "trial " << trial;
-        EXPECT_EQ(pickedUnbounded, expected) << "trial " << trial;
-        if (expected >= 0) {
-            EXPECT_DOUBLE_EQ(matcher.best(), best);
-            matched++;
+        candidates.push_back(candidates[size_t(trial % 4)]);  // a tie: the first keeps it
+        auto [expected, winnersMean] = fullPick(yours, candidates, 0.012 + 0.01 * (trial % 5));
+        std::vector<double> tight = {0.012 + 0.01 * (trial % 5)};
+        if (expected >= 0) tight.push_back(winnersMean * (1 + 1e-9)), matched++;
+        for (double meanToBeat : tight) {
+            MistakeMatcher matcher(yours, 0.02, 5, 0.2, meanToBeat), unbounded(yours, 0.02, 5, 0.2, meanToBeat);
+            int picked = -1, pickedUnbounded = -1;
+            for (size_t k = 0; k < candidates.size(); ++k, ++cases) {
+                std::vector<double> means = blockMeans(candidates[k]);
+                for (double& v : means) v = std::round(v * 1e6) / 1e6;  // as goldens.cpp records them
+                bool may = matcher.mayBeCloser(means);
+                ruledOut += !may;
+                if (may && matcher.closer(candidates[k])) picked = int(k);
+                if (unbounded.closer(candidates[k])) pickedUnbounded = int(k);
+            }
+            EXPECT_EQ(picked, expected) << "trial " << trial << ", mean to beat " << meanToBeat;
+            EXPECT_EQ(pickedUnbounded, expected) << "trial " << trial << ", mean to beat " << meanToBeat;
+            if (expected >= 0) {
+                EXPECT_DOUBLE_EQ(matcher.best(), winnersMean);
+            }
         }
     }
     EXPECT_GE(matched, 10) << "too few trials where a candidate wins";
@@ -166,7 +179,21 @@ TEST(MistakeMatcher, PicksWhatTheFullComparisonPicksAndItsBoundIsSafe) {
     EXPECT_GT(ruledOut, cases / 2) << "the bound rules out too little to be worth reading";
 }
 
-TEST(MistakeMatcher, NaNInYoursIsNeverRuledOutUnreadAndNeverMatches) {
+// A uniform shift makes the bound nearly the mean error itself: it must stay
+// below it, by no more than the recorded means' rounding.
+TEST(MistakeMatcher, TheBoundIsTightOnAUniformShiftAndStaysBelowTheMean) {
+    std::mt19937 random(3);
+    for (int kind = 0; kind < 4; ++kind) {
+        Image yours = picture(kind, random, 0), shifted = picture(kind, random, 0, 0.01f);
+        double mean = compareImages(yours, shifted, 0.02).meanError;
+        std::vector<double> means = blockMeans(shifted);
+        for (double& v : means) v = std::round(v * 1e6) / 1e6;
+        EXPECT_TRUE(MistakeMatcher(yours, 0.02, 5, 0.2, mean * (1 + 1e-9)).mayBeCloser(means)) << kind;
+        EXPECT_FALSE(MistakeMatcher(yours, 0.02, 5, 0.2, mean * 0.99).mayBeCloser(means)) << kind << ": too loose";
+    }
+}
+
+TEST(MistakeMatcher, APictureWithNaNNeverMatches) {
     Image yours = triangle(0), candidate = triangle(0);
     yours.pixels[5] = NAN;
     MistakeMatcher matcher(yours, 0.02, 100, 1e9, 1.0);

@@ -48,7 +48,7 @@ TEST(SolutionGrade, EarnsFullMarksWith128BitVectors) {
 // The grader and `texmap goldens` compile with llvmpipe's quick code
 // generator (preferQuickCompiles); a student's window compiles optimised
 // code. An empty GALLIVM_PERF keeps every optimisation. The cache is off in
-// both: it may not tell the two kinds of code apart.
+// both, so each process compiles its own code rather than reading any.
 TEST(SolutionGrade, EarnsFullMarksWithLLVMsOptimisationsOn) {
     setenv("GALLIVM_PERF", "", 1);
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
@@ -59,7 +59,8 @@ TEST(SolutionGrade, EarnsFullMarksWithLLVMsOptimisationsOn) {
 }
 
 TEST(QuickCompiles, DrawTheSamePixelsAsOptimisedCode) {
-    // Each lab's heaviest step (its last), in two processes: bit for bit.
+    // One scene a lab, at the step it is graded at (lab 1's sampler, lab 2's
+    // seam, lab 3's cube map, lab 4's whole diamond), in two processes: bit for bit.
     test::TempDir dir;
     for (const char* scene : {"01-filters plane", "02-faces seam", "03-mirror cube-map", "04-diamond diamond"}) {
         std::string render = std::string(" MESA_SHADER_CACHE_DISABLE=true ") + TEXMAP_BINARY + " render " + scene +

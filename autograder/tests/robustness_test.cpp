@@ -113,12 +113,13 @@ const TestResult& byId(const GradeResult& r, const std::string& id) {
 TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     test::PrivateRoot root("01-filters", kThreeTests);
     test::TempDir sub;
-    // llvmpipe ends a loop after 65535 rounds, so a shader cannot hang it for
-    // ever; 65535 rounds of 64 dependent sines per pixel in bilinear, which
-    // only closeup uses, run for minutes, as an endless loop would on a GPU.
-    // One loop with a long body: 64 loops of one sine each took minutes only
-    // with LLVM's optimisations on, and 2.6 s with the quick code generator
-    // the grader uses, so their time was the optimiser's, not the loops'.
+    // llvmpipe counts the rounds of all of a shader's loops together and ends
+    // them at 65535, so a shader cannot hang it for ever; 65535 rounds of 64
+    // dependent sines per pixel in bilinear, which only closeup uses, run for
+    // minutes, as an endless loop would on a GPU. One loop with a long body:
+    // 64 loops of one sine each share those rounds, and took minutes only with
+    // LLVM's optimisations on (2.6 s with the quick code generator the grader
+    // uses), so that time was the optimiser's.
     test::plantLab(sub.path, "01-filters", true, [](std::string& text) {
         size_t at = text.find("vec4 sampleBilinear(");
         ASSERT_NE(at, std::string::npos);

@@ -7,7 +7,7 @@
 #   git worktree add /tmp/before COMMIT && cmake --preset release -S /tmp/before \
 #     && cmake --build /tmp/before/build/release --target texmap texmap_image_module
 # docs/benchmarks.md, "Grading time", holds a run's numbers.
-set -euo pipefail
+set -uo pipefail  # a run that fails still prints its time, with /usr/bin/time's note of its status
 if [ $# -lt 2 ]; then
   echo "usage: bash docs/bench/before-after.sh BEFORE_TEXMAP AFTER_TEXMAP [RUNS]" >&2
   exit 2
@@ -18,6 +18,8 @@ for program in "$before" "$after"; do
 done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+# Nothing from the caller's environment may make the two builds alike or a cold run warm.
+unset GALLIVM_PERF TEXMAP_ROOT MESA_SHADER_CACHE_DISABLE
 seconds() { /usr/bin/time -f %e "$@" 2>&1 >/dev/null | tail -1; }
 median() { tr ' ' '\n' | grep . | sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 declare -A grade
