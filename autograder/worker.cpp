@@ -227,12 +227,13 @@ class Worker {
         std::string best;
         MistakeMatcher matcher(yours, s.fail, s.failPercent, s.hardFail, againstGolden.meanError);
         for (auto& [name, sig] : signatures_.items()) {
-            std::string path = mistakeImagePath(lab_.id, name, s);
-            if (!fs::is_regular_file(path)) continue;
+            // The bound first: a candidate it rules out is not even looked for on disk.
             auto blocks = sig.find("blocks");  // absent in signatures made before them: read every image
             if (blocks != sig.end() && blocks->contains(s.id()) &&
                 !matcher.mayBeCloser((*blocks)[s.id()].get<std::vector<double>>()))
                 continue;
+            std::string path = mistakeImagePath(lab_.id, name, s);
+            if (!fs::is_regular_file(path)) continue;
             if (matcher.closer(loadImage(path))) best = name;
         }
         return best;

@@ -30,9 +30,11 @@ struct OSMesaApi {
 // user data, so it reaches the library through this.
 OSMesaApi api;
 
+}  // namespace
+
 // Whole or not at all: a library that lacks a symbol is closed again, so a
 // later call (a context after loadDriver) says what is missing once more.
-void openLibrary() {
+void openOSMesaLibrary() {
     if (api.library) return;
     OSMesaApi opened;
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"})
@@ -54,6 +56,8 @@ void openLibrary() {
     api = opened;
 }
 
+namespace {
+
 GLADapiproc getProc(const char* name) {
     return reinterpret_cast<GLADapiproc>(api.getProcAddress(name));
 }
@@ -61,7 +65,7 @@ GLADapiproc getProc(const char* name) {
 class OSMesaContext final : public HeadlessContext {
   public:
     OSMesaContext() {
-        openLibrary();
+        openOSMesaLibrary();
         const int attribs[] = {OSMESA_FORMAT,
                                OSMESA_RGBA,
                                OSMESA_DEPTH_BITS,
@@ -94,10 +98,6 @@ class OSMesaContext final : public HeadlessContext {
 };
 
 }  // namespace
-
-void openOSMesaLibrary() {
-    openLibrary();
-}
 
 std::unique_ptr<HeadlessContext> createOSMesaContext() {
     return std::make_unique<OSMesaContext>();
