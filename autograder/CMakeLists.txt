@@ -11,11 +11,11 @@ target_link_libraries(texmap_suites PUBLIC texmap_framework nlohmann_json::nlohm
 
 add_library(texmap_autograder STATIC
   plan.cpp submission.cpp compare.cpp worker.cpp grader.cpp formats.cpp goldens.cpp
-  report_html.cpp batch.cpp export.cpp mistakes.cpp graded.cpp tasks.cpp glsl_source.cpp source_checks.cpp)
+  report_html.cpp batch.cpp export.cpp mistakes.cpp graded.cpp tasks.cpp glsl_source.cpp glsl_calls.cpp source_checks.cpp)
 target_compile_options(texmap_autograder PRIVATE ${TEXMAP_WARNINGS})
 target_include_directories(texmap_autograder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texmap_autograder PUBLIC texmap_suites texmap_framework
-  nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+  nlohmann_json::nlohmann_json PkgConfig::TOMLPP texmap_glslang)
 
 # The student export leaves the grader's tests out: they need solutions/.
 if(TEXMAP_HAVE_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

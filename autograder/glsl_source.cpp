@@ -1,7 +1,7 @@
 #include "glsl_source.h"
 
 #include <cctype>
-#include <regex>
+#include <algorithm>
 #include <sstream>
 
 namespace texmap {
@@ -17,6 +17,37 @@ struct Macro {
     bool functionLike = false;
     std::string body;
 };
+
+// A line's expansion stops growing here: macros that double at each level
+// would otherwise take the grader's memory, not just its time.
+constexpr size_t kMaxExpansion = 1 << 20;
+
+// The identifier at text[i...], or "" when none starts there.
+std::string identifierAt(const std::string& text, size_t i) {
+    if (i >= text.size() || !identChar(text[i]) || (i > 0 && identChar(text[i - 1]))) return "";
+    size_t j = i;
+    while (j < text.size() && identChar(text[j])) ++j;
+    return text.substr(i, j - i);
+}
+
+// A function-like macro's body with each parameter, as a whole token,
+// replaced by its argument (no pattern built from the student's text).
+std::string substitute(const Macro& macro, const std::vector<std::string>& args) {
+    std::string out;
+    const std::string& body = macro.body;
+    for (size_t i = 0; i < body.size();) {
+        std::string word = identifierAt(body, i);
+        if (word.empty()) {
+            out += body[i++];
+            continue;
+        }
+        auto p = std::find(macro.params.begin(), macro.params.end(), word);
+        size_t a = size_t(p - macro.params.begin());
+        out += p != macro.params.end() && a < args.size() ? args[a] : word;
+        i += word.size();
+    }
+    return out;
+}
 
 // Expands macros in `text` (one line of code), up to a depth that stops a
 // self-referencing macro.
@@ -60,10 +91,8 @@ std::string expand(const std::string& text, const std::map<std::string, Macro>& 
             else
                 args.back() += c;
         }
-        std::string body = m->second.body;
-        for (size_t a = 0; a < m->second.params.size() && a < args.size(); ++a)
-            body = std::regex_replace(body, std::regex("\\b" + m->second.params[a] + "\\b"), args[a]);
-        out += " " + body + " ", i = p + 1, changed = true;
+        out += " " + substitute(m->second, args) + " ", i = p + 1, changed = true;
+        if (out.size() > kMaxExpansion) return text;  // a blow-up: read the line as written
     }
     return changed ? expand(out, macros, depth + 1) : out;
 }
@@ -79,6 +108,51 @@ std::string collapse(const std::string& s) {
     }
     while (!out.empty() && out.back() == ' ') out.pop_back();
     return out;
+}
+
+// "#define NAME body" or "#define NAME(a, b) body", read by hand: a regex
+// over a student's line of any length could overflow the stack. A line that
+// is no well-formed #define is false (the compiler says what is wrong).
+bool readDefine(const std::string& line, std::string& name, Macro& macro) {
+    size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line[i] != '#') return false;
+    i = line.find_first_not_of(" \t", i + 1);
+    if (i == std::string::npos || line.compare(i, 6, "define") != 0) return false;
+    i += 6;
+    if (i >= line.size() || (line[i] != ' ' && line[i] != '\t')) return false;
+    i = line.find_first_not_of(" \t", i);
+    name = identifierAt(line, i == std::string::npos ? line.size() : i);
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+    i += name.size();
+    macro = Macro();
+    if (i < line.size() && line[i] == '(') {
+        size_t close = line.find(')', i);
+        if (close == std::string::npos) return false;
+        macro.functionLike = true;
+        std::istringstream params(line.substr(i + 1, close - i - 1));
+        for (std::string p; std::getline(params, p, ',');) macro.params.push_back(collapse(p));
+        i = close + 1;
+    }
+    size_t body = line.find_first_not_of(" \t", i);
+    macro.body = body == std::string::npos ? "" : line.substr(body);
+    return true;
+}
+
+// Every identifier followed by '(' (spaces between allowed).
+std::set<std::string> callsIn(const std::string& body) {
+    std::set<std::string> calls;
+    for (size_t i = 0; i < body.size();) {
+        std::string word = identifierAt(body, i);
+        if (word.empty()) {
+            ++i;
+            continue;
+        }
+        i += word.size();
+        size_t k = i;
+        while (k < body.size() && body[k] == ' ') ++k;
+        if (k < body.size() && body[k] == '(' && !std::isdigit(static_cast<unsigned char>(word[0]))) calls.insert(word);
+    }
+    return calls;
 }
 
 }  // namespace
@@ -103,7 +177,6 @@ GlslSource readGlsl(const std::string& text) {
     std::map<std::string, Macro> macros;
     std::string code;
     std::istringstream in(stripComments(text));
-    const std::regex define(R"(^\s*#\s*define\s+([A-Za-z_]\w*)(\(([^)]*)\))?\s*(.*)$)");
     for (std::string line; std::getline(in, line);) {
         // A continued #define joins its next line.
         while (!line.empty() && line.back() == '\\') {
@@ -112,14 +185,10 @@ GlslSource readGlsl(const std::string& text) {
             line.pop_back(), line += " " + more;
             code += "\n";
         }
-        std::smatch m;
-        if (std::regex_match(line, m, define)) {
-            Macro macro;
-            macro.functionLike = m[2].matched;
-            std::istringstream params(m[3].str());
-            for (std::string p; std::getline(params, p, ',');) macro.params.push_back(collapse(p));
-            macro.body = m[4];
-            macros[m[1]] = macro;
+        std::string name;
+        Macro macro;
+        if (readDefine(line, name, macro)) {
+            macros[name] = macro;
             code += "\n";
             continue;
         }
@@ -162,28 +231,10 @@ GlslSource readGlsl(const std::string& text) {
         f.name = name;
         f.body = collapse(code.substr(i + 1, j - i - 2));
         f.line = line;
-        static const std::regex call(R"(([A-Za-z_]\w*)\s*\()");
-        for (std::sregex_iterator it(f.body.begin(), f.body.end(), call), e; it != e; ++it) f.calls.insert((*it)[1]);
+        f.calls = callsIn(f.body);
         source.functions[name] = f;
     }
     return source;
-}
-
-std::vector<std::string> forbiddenCalls(const GlslSource& source, const std::string& from,
-                                        const std::set<std::string>& forbidden) {
-    std::vector<std::string> out;
-    std::map<std::string, std::string> path = {{from, from}};  // breadth first: the shortest way to each
-    std::vector<std::string> todo = {from};
-    for (size_t next = 0; next < todo.size(); ++next) {
-        auto f = source.functions.find(todo[next]);
-        if (f == source.functions.end()) continue;
-        const std::string& here = path[todo[next]];
-        for (const std::string& c : f->second.calls) {
-            if (forbidden.count(c)) out.push_back(here + " calls " + c + "()");
-            if (source.functions.count(c) && !path.count(c)) path[c] = here + " -> " + c, todo.push_back(c);
-        }
-    }
-    return out;
 }
 
 }  // namespace texmap

@@ -25,9 +25,5 @@ struct GlslSource {
 std::string stripComments(const std::string& text);
 // Comments removed and #defines expanded, then the functions found.
 GlslSource readGlsl(const std::string& text);
-// Each way `from` reaches one of `forbidden` through the functions it calls:
-// "sampleTrilinear -> sampleBilinear -> helper calls textureLod()".
-std::vector<std::string> forbiddenCalls(const GlslSource& source, const std::string& from,
-                                        const std::set<std::string>& forbidden);
 
 }  // namespace texmap

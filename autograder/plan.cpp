@@ -9,6 +9,7 @@
 #include "error.h"
 #include "files.h"
 #include "format.h"
+#include "glsl_calls.h"
 #include "program.h"
 #include "tasks.h"
 
@@ -141,6 +142,9 @@ TestPlan loadPlan(const std::string& path) {
             r.forbid = strings(t, "forbid", failAt);
             if (r.name.empty() || r.functions.empty() || r.forbid.empty())
                 failAt(t->source(), "a rule needs a name, functions and forbid");
+            for (const std::string& f : r.forbid)
+                if (!isTrackedBuiltin(f))
+                    failAt(t->source(), "forbid names '" + f + "', which is no built-in the rule check knows (glsl_calls.cpp)");
             plan.rules.push_back(r);
         }
     return plan;

@@ -1,8 +1,13 @@
 #include "source_checks.h"
 
+#include <algorithm>
 #include <set>
 
+#include "error.h"
 #include "files.h"
+#include "glsl_calls.h"
+#include "graded.h"
+#include "renderer.h"
 #include "glsl_source.h"
 #include "tasks.h"
 
@@ -24,41 +29,98 @@ nlohmann::json recordStubs(const Lab& lab) {
     return out;
 }
 
+// The fragment stages the grader compiles from these files, as preambles:
+// the function tests' probes (no defines) and each image test's program
+// (its scene's defines). A student's #if on STEP is read as each reads it.
+static std::set<std::string> gradedPreambles(const Lab& lab, const TestPlan& plan) {
+    std::set<std::string> defines = {""};
+    for (const TestSpec& t : plan.tests) {
+        if (t.kind != "image") continue;
+        try {
+            GradedRender g = gradedRender(lab, t);
+            defines.insert(sceneDefines(g.scene, lab, g.step));
+        } catch (const Error&) {
+            // That test reports its scene's error itself.
+        }
+    }
+    return defines;
+}
+
 SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::string& shaderDir,
                            const nlohmann::json& stubs) {
     SourceFindings found;
-    // The lab's own helpers count too (a student may call one that samples);
-    // the student's files come last, so their definitions are the ones kept.
-    // So are a borrowed earlier lab's files (lab 3's mirror.glsl for lab 4):
-    // a helper there that calls a forbidden function is still that call.
-    std::string borrowed;
-    for (const std::string& f : lab.borrowedFiles) borrowed += readTextFile(lab.borrowedPath(shaderDir, f)) + "\n";
-    GlslSource all =
-        readGlsl(readAll(lab.folder(), lab.libraryFiles) + borrowed + readAll(shaderDir, lab.studentFiles));
-    std::map<std::string, std::string> taskOf;  // function -> task
-    for (auto& [task, entry] : stubs.items()) {
-        std::string function = entry.value("function", "");
-        taskOf[function] = task;
-        auto f = all.functions.find(function);
-        if (f != all.functions.end() && hashBytes(f->second.body) == entry.value("stub", ""))
-            found.unwritten[task] = function;
-    }
-    for (const LabRule& rule : plan.rules) {
-        std::set<std::string> forbid(rule.forbid.begin(), rule.forbid.end());
-        for (const std::string& function : rule.functions) {
-            std::vector<std::string> calls = forbiddenCalls(all, function, forbid);
-            if (calls.empty() || !taskOf.count(function)) continue;
-            std::string how;
-            for (const std::string& c : calls) how += (how.empty() ? "" : "; ") + c;
-            found.broken[taskOf[function]] = "breaks the lab's rule \"" + rule.name + "\": " + how + ". " + rule.why;
+    std::map<std::string, std::string> taskOf;  // function -> task, from the plan's function tests
+    for (const TestSpec& t : plan.tests)
+        if (t.kind == "function" && !t.task.empty()) taskOf[t.name] = t.task;
+    for (auto& [task, entry] : stubs.items()) taskOf.emplace(entry.value("function", ""), task);
+    try {
+        // The lab's own helpers count too; the student's files come last, so
+        // their definitions are the ones kept. So are a borrowed lab's files.
+        std::string borrowed;
+        for (const std::string& f : lab.borrowedFiles) borrowed += readTextFile(lab.borrowedPath(shaderDir, f)) + "\n";
+        GlslSource all =
+            readGlsl(readAll(lab.folder(), lab.libraryFiles) + borrowed + readAll(shaderDir, lab.studentFiles));
+        for (auto& [task, entry] : stubs.items()) {
+            auto f = all.functions.find(entry.value("function", ""));
+            if (f != all.functions.end() && hashBytes(f->second.body) == entry.value("stub", ""))
+                found.unwritten[task] = f->first;
         }
+    } catch (const std::exception&) {
+        // Stubs unrecognised: each test then grades what the files do.
     }
+    if (plan.rules.empty()) return found;
+    // Every program the tests compile, read as the compiler reads it: a
+    // forbidden call in any of them breaks the rule.
+    std::map<std::string, std::vector<std::string>> calls;  // function -> its ways to a forbidden call
+    std::string unreadable;
+    try {
+        std::vector<ShaderFile> functions = lab.functionFiles(shaderDir);
+        std::vector<ShaderFile> whole = functions;
+        whole.push_back({lab.folder() + "/lab.frag", readTextFile(lab.folder() + "/lab.frag")});
+        for (const std::string& defines : gradedPreambles(lab, plan)) {
+            GlslCallGraph graph = readCallGraph("#version 330 core\n" + defines, defines.empty() ? functions : whole);
+            for (const LabRule& rule : plan.rules)
+                for (const std::string& function : rule.functions) {
+                    auto ways = forbiddenCalls(graph, function, {rule.forbid.begin(), rule.forbid.end()});
+                    for (const std::string& w : ways)
+                        if (std::find(calls[function].begin(), calls[function].end(), w) == calls[function].end())
+                            calls[function].push_back(w);
+                }
+        }
+    } catch (const std::exception& e) {
+        unreadable = e.what();
+    }
+    for (const LabRule& rule : plan.rules)
+        for (const std::string& function : rule.functions) {
+            if (!taskOf.count(function)) continue;
+            const std::string& task = taskOf[function];
+            if (!unreadable.empty()) {
+                found.unchecked[task] = "the lab's rule \"" + rule.name + "\" could not be checked, so " + function +
+                                        " is not graded: the grader's GLSL reader stopped at " + unreadable +
+                                        ". Make the file compile as GLSL 3.30 core, or ask your instructor.";
+                continue;
+            }
+            if (calls[function].empty()) continue;
+            std::string how;
+            for (const std::string& c : calls[function]) how += (how.empty() ? "" : "; ") + c;
+            found.broken[task] = "breaks the lab's rule \"" + rule.name + "\": " + how + ". " + rule.why;
+        }
     return found;
+}
+
+bool SourceFindings::refuses(const std::vector<std::string>& tasks) const {
+    for (const std::string& t : tasks)
+        if (broken.count(t)) return false;
+    for (const std::string& t : tasks)
+        if (unchecked.count(t)) return true;
+    return false;
 }
 
 std::string SourceFindings::blocking(const std::vector<std::string>& tasks) const {
     for (const std::string& t : tasks)
         if (broken.count(t)) return broken.at(t);
+    for (const std::string& t : tasks)
+        if (unchecked.count(t)) return unchecked.at(t);
     std::string names;
     for (const std::string& t : tasks)
         if (unwritten.count(t)) names += (names.empty() ? "" : ", ") + unwritten.at(t) + " (" + t + ")";

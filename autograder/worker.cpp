@@ -60,12 +60,15 @@ class Worker {
             send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});
             _exit(2);
         }
+        nlohmann::json stubs = nlohmann::json::object();
         try {
             nlohmann::json manifest = nlohmann::json::parse(readTextFile(manifestPath(lab_.id), 16 << 20));
-            findings_ = checkSource(lab_, plan_, shaderDir_, manifest.value("stubs", nlohmann::json::object()));
+            stubs = manifest.value("stubs", stubs);
         } catch (const std::exception&) {
             // No manifest (no goldens yet): every test reports that on its own.
         }
+        // Never throws: a rule it cannot check refuses its tasks instead.
+        findings_ = checkSource(lab_, plan_, shaderDir_, stubs);
         // Each step is its own program, compiled when a test first needs it.
         programs_ = std::make_unique<ProgramCache>(lab_.programFiles(shaderDir_));
         try {
@@ -163,7 +166,9 @@ class Worker {
 
     TestResult imageTest(const TestSpec& s) {
         std::string blocked = findings_.blocking(s.uses);
-        if (!blocked.empty()) return result(s, Verdict::Fail, "scene " + s.name + ": " + blocked);
+        if (!blocked.empty())
+            return result(s, findings_.refuses(s.uses) ? Verdict::Refused : Verdict::Fail,
+                          "scene " + s.name + ": " + blocked);
         GradedRender g = gradedRender(lab_, s);
         const int step = g.step;
         if (!fs::is_regular_file(g.goldenPath))
@@ -243,7 +248,8 @@ class Worker {
         const FunctionSuite* suite = findFunctionSuite(lab_.id, s.name);
         if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
         std::string blocked = findings_.blocking({suite->task});
-        if (!blocked.empty()) return result(s, Verdict::Fail, s.name + ": " + blocked);
+        if (!blocked.empty())
+            return result(s, findings_.refuses({suite->task}) ? Verdict::Refused : Verdict::Fail, s.name + ": " + blocked);
         std::vector<FunctionCase> cases = suite->cases();
         auto early = probes_.find(suite->name());
         Program probe = early != probes_.end() ? std::move(early->second) : compileProbe(lab_, *suite, shaderDir_);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "functions.h"
+#include "glsl_calls.h"
 #include "glsl_source.h"
 #include "grader_test_util.h"
 
@@ -125,7 +126,7 @@ task = "L1.2"
     EXPECT_NE(r.tests[0].output.find("sampler settings"), std::string::npos) << r.tests[0].output;
 }
 
-TEST(GlslSource, ExpandsMacrosAndFollowsHelpers) {
+TEST(GlslSource, ExpandsMacrosAndFindsEachFunctionsCalls) {
     GlslSource s = readGlsl(R"(
 #define F(x) helper(x) /* a comment */
 #define G texture
@@ -138,14 +139,82 @@ vec4 top(vec2 p) {
     ASSERT_TRUE(s.functions.count("top"));
     EXPECT_FALSE(s.functions.count("commented"));
     EXPECT_TRUE(s.functions["top"].calls.count("helper"));
-    EXPECT_EQ(forbiddenCalls(s, "top", {"texture", "textureLod"}),
-              std::vector<std::string>{"top -> helper calls texture()"});
+    EXPECT_TRUE(s.functions["helper"].calls.count("texture"));
 }
 
+// A student's text of any shape: read, never a throw or a stack overflow.
+TEST(GlslSource, ReadsHostileTextWithoutThrowing) {
+    std::string longLine = "// " + std::string(200000, 'x') + "\nint f(int i) { return i; }\n";
+    EXPECT_TRUE(readGlsl(longLine).functions.count("f"));
+    std::string longName = "int " + std::string(100000, 'a') + "(int i) { return " + std::string(100000, 'b') + "(i); }\n";
+    EXPECT_EQ(readGlsl(longName).functions.size(), 1u);
+    // A malformed parameter list, a parameter that is no identifier, a macro that doubles at every level.
+    std::string odd = "#if 0\n#define BAD(x,\n#define P(a*) a\n#endif\n";
+    for (char c = 'A'; c < 'T'; ++c) odd += std::string("#define ") + c + " " + char(c + 1) + " " + char(c + 1) + "\n";
+    odd += "int g(int i) { return A + P(i); }\n";
+    GlslSource s;
+    ASSERT_NO_THROW(s = readGlsl(odd));
+    EXPECT_TRUE(s.functions.count("g"));
+}
 TEST(GlslSource, AStubBodyIsRecognisedWhateverItsSpacing) {
     GlslSource a = readGlsl("int f(int i) {\n    // TODO(L1.1): replace this line.\n    return 0;\n}\n");
     GlslSource b = readGlsl("int f(int i)\n{ return   0; }\n");
     EXPECT_EQ(a.functions["f"].body, b.functions["f"].body);
+}
+
+// The call graph as glslang reads it: every overload, the branch #if keeps,
+// macros however they are spelled, and where each call is.
+GlslCallGraph graphOf(const std::string& text) {
+    return readCallGraph("#version 330 core\n", {{"student.glsl", text}});
+}
+
+TEST(GlslCallGraph, FollowsOverloadsKeptBranchesAndPastedMacros) {
+    GlslCallGraph g = graphOf(R"(#if 1
+#define M reflect
+#else
+#define M other
+#endif
+#define CAT(a, b) a##b
+#define SPLIT(a, \
+              b) CAT(ref, lect)(a, b)
+vec3 bounce(vec3 n, vec3 v) { return M(-v, n); }
+vec3 bounce(vec3 n, vec3 v, float k) { return bounce(n, v) * k; }
+vec3 pasted(vec3 n, vec3 v) { return CAT(ref, lect)(-v, n); }
+vec3 split(vec3 n, vec3 v) { return SPLIT(-v,
+                                          n); }
+vec3 clean(vec3 n, vec3 v) { return 2.0 * dot(n, v) * n - v; }
+#if 0
+vec3 clean(vec3 n) { return reflect(n, n); }
+#define BAD(x,
+#endif
+)");
+    std::vector<std::string> ways = forbiddenCalls(g, "bounce", {"reflect"});
+    // Each overload is a function of its own; the one that calls reflect() is named once.
+    ASSERT_EQ(ways.size(), 1u);
+    EXPECT_EQ(ways[0], "bounce calls reflect() at student.glsl:9");
+    EXPECT_EQ(g.functions.count("bounce(vf3;vf3;f1;"), 1u);
+    EXPECT_EQ(g.functions.at("bounce(vf3;vf3;f1;").calls, std::set<std::string>{"bounce(vf3;vf3;"});
+    EXPECT_EQ(forbiddenCalls(g, "pasted", {"reflect"}).size(), 1u);
+    EXPECT_EQ(forbiddenCalls(g, "split", {"reflect"}).size(), 1u);
+    EXPECT_TRUE(forbiddenCalls(g, "clean", {"reflect"}).empty()) << "#if 0 is not read";
+    EXPECT_TRUE(forbiddenCalls(g, "nowhere", {"reflect"}).empty());
+}
+
+TEST(GlslCallGraph, KnowsTheTextureFamilyAndOldNamesAndRefusesWhatItCannotRead) {
+    GlslCallGraph g = graphOf("uniform sampler2D t;\nvec4 a(vec2 p) { return texture(t, p, 1.0); }\n"
+                              "vec4 b(vec2 p) { return textureGrad(t, p, vec2(0), vec2(0)); }\n"
+                              "vec4 c(vec2 p) { return texelFetch(t, ivec2(p), 0); }\n");
+    EXPECT_EQ(forbiddenCalls(g, "a", {"texture2D"}).size(), 1u);
+    EXPECT_EQ(forbiddenCalls(g, "b", {"textureGrad"}).size(), 1u);
+    EXPECT_TRUE(forbiddenCalls(g, "c", {"texture", "textureLod"}).empty());
+    EXPECT_TRUE(isTrackedBuiltin("refract") && isTrackedBuiltin("pow") && isTrackedBuiltin("textureProjGradOffset"));
+    EXPECT_FALSE(isTrackedBuiltin("reflct"));
+    try {
+        graphOf("vec3 f(vec3 v) { return v +; }\n");
+        FAIL() << "a program glslang cannot parse must throw";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("student.glsl:1"), std::string::npos) << e.what();
+    }
 }
 
 TEST(GroupScore, StiffGroupsAreAllOrNothingAndAFailingGroupCostsAtLeastItsFloor) {

@@ -1,0 +1,41 @@
+// glsl_calls.h: a GLSL program's call graph as the compiler reads it. The
+// program is preprocessed and parsed by glslang, the Khronos reference front
+// end, so #if branches, macros split over lines, token pasting and overloads
+// resolve exactly as a driver resolves them; each function is known by its
+// full signature, so two overloads of one name are two functions. What the
+// lab's rules follow; nothing here compiles for or runs on the GPU.
+#pragma once
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "program.h"
+
+namespace texmap {
+
+struct GlslCallGraph {
+    struct Function {
+        std::string name;                             // "bounce", as written
+        std::string where;                            // "labs/03-mirror/mirror.glsl:12"
+        std::set<std::string> calls;                  // the signatures of the user functions it calls
+        std::map<std::string, std::string> builtins;  // built-in it calls -> where it first does
+    };
+    std::map<std::string, Function> functions;  // by signature, "bounce(vf3;vf3;"
+};
+
+// Parses the fragment stage made of `preamble` ("#version 330 core" and the
+// defines) and `files`, as compileProgram joins them. Throws Error with
+// glslang's first messages, mapped to the files, when it does not parse.
+GlslCallGraph readCallGraph(const std::string& preamble, const std::vector<ShaderFile>& files);
+
+// Whether readCallGraph recognises `name` as a built-in (a plan may forbid
+// only those: an unknown name could never be found, a rule that never fires).
+bool isTrackedBuiltin(const std::string& name);
+
+// Each way an overload of `from` reaches one of `forbidden`, shortest first
+// per function: "bounce -> helper calls reflect() (mirror.glsl:14)".
+std::vector<std::string> forbiddenCalls(const GlslCallGraph& graph, const std::string& from,
+                                        const std::set<std::string>& forbidden);
+
+}  // namespace texmap
