@@ -215,6 +215,11 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     g->options.labsAtOnce = int(std::max(1L, std::min(2L, sysconf(_SC_NPROCESSORS_ONLN))));
     grade->add_option("--labs-at-once", g->options.labsAtOnce, "Labs graded side by side, one worker each")
         ->check(CLI::Range(1, 16));
+    grade
+        ->add_option("--budget", g->options.budgetSeconds,
+                     "Seconds the whole submission may take, by the clock; past them the tests not yet run are "
+                     "timeouts and the results are still written (0: none)")
+        ->check(CLI::Range(0.0, 86400.0));
     grade->get_option("--solution")->excludes("--shaders");
     verbs.add(grade, [g] { return texmap::grade(*g); });
 
@@ -225,6 +230,8 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     all->add_option("-j,--jobs", b->jobs, "Students graded at once")->check(CLI::Range(1, 64));
     all->add_flag("--report", b->report, "An HTML report per student");
     all->add_option("--backend", b->grade.backend, "Headless backend")->check(CLI::IsMember(backendChoices()));
+    all->add_option("--budget", b->grade.budgetSeconds, "Seconds each student's submission may take (0: none)")
+        ->check(CLI::Range(0.0, 86400.0));
     verbs.add(all, [b] {
         BatchSummary s = gradeAll(*b);
         std::printf("%d graded, %d unchanged and reused, %d failed, %.1f s; gradebook: %s/gradebook.csv\n", s.graded,

@@ -136,9 +136,11 @@ nlohmann::json formatGradescope(const GradeResult& r) {
 
 std::string formatResult(const GradeResult& r, const std::string& format) {
     if (format == "text") return formatText(r, false);
-    if (format == "json") return toJson(r).dump(2) + "\n";
+    // Every message is printable UTF-8 already (grader.cpp); replace is the backstop.
+    const auto replace = nlohmann::json::error_handler_t::replace;
+    if (format == "json") return toJson(r).dump(2, ' ', false, replace) + "\n";
     if (format == "junit") return formatJUnit(r);
-    if (format == "gradescope") return formatGradescope(r).dump(2) + "\n";
+    if (format == "gradescope") return formatGradescope(r).dump(2, ' ', false, replace) + "\n";
     throw Error("unknown format '" + format + "' (text, json, junit, gradescope)");
 }
 

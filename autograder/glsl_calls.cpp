@@ -9,7 +9,6 @@
 
 #include "error.h"
 
-
 namespace texmap {
 
 namespace {
@@ -159,6 +158,8 @@ std::string mappedLog(const std::string& log, const std::vector<std::string>& na
 // (glslang takes it only from 4.20): the lines it joined come back after the
 // joined line, so every later line keeps its number.
 std::string spliceLines(const std::string& text) {
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        return spliceLines(text.substr(3));  // a BOM, as compileProgram drops it
     std::string out;
     out.reserve(text.size() + 1);
     int pending = 0;

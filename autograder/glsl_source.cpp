@@ -1,7 +1,7 @@
 #include "glsl_source.h"
 
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 
 namespace texmap {

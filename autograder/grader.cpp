@@ -1,6 +1,10 @@
 #include "grader.h"
 
 #include <poll.h>
+#include <sys/resource.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +17,7 @@
 
 #include "context.h"
 #include "error.h"
+#include "format.h"
 #include "image.h"
 #include "submission.h"
 
@@ -21,8 +26,6 @@ namespace texmap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-const char* kVerdicts[] = {"pass", "fail", "compile-error", "timeout", "crash", "missing", "refused"};
 
 // Reads JSON lines from a worker, each within its deadline.
 class WorkerPipe {
@@ -58,16 +61,27 @@ class WorkerPipe {
         }
     }
 
-    // Kills the worker if it is still running; returns how it ended.
-    std::string stop() {
+    // Kills the worker if it is still running; returns how it ended: "" for
+    // killed here or exited, else the crash. `outOfTime` is set when the
+    // kernel stopped it for its processor time (SIGXCPU): a timeout.
+    std::string stop(bool* outOfTime = nullptr) {
+        if (outOfTime) *outOfTime = false;
         if (pid_ <= 0) return "";
         int status = 0;
-        if (waitpid(pid_, &status, WNOHANG) == 0) {
+        // A worker that just wrote its last line may still be exiting: give it a moment.
+        pid_t done = 0;
+        for (int i = 0; i < 20 && (done = waitpid(pid_, &status, WNOHANG)) == 0; ++i) usleep(5000);
+        if (done == 0) {
             kill(pid_, SIGKILL);
-            waitpid(pid_, &status, 0);
+            while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+            }
         }
         pid_ = -1;
         close(fd_);
+        if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) {
+            if (outOfTime) *outOfTime = true;
+            return "";
+        }
         if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL)
             return std::string("the renderer crashed (") + strsignal(WTERMSIG(status)) + ")";
         return "";
@@ -105,9 +119,11 @@ std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, co
     if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
     std::fflush(stdout), std::fflush(stderr);
     finishLoadingImageFiles();  // no child inherits a half-opened loader
+    const pid_t parent = getpid();
     pid_t pid = fork();
     if (pid < 0) throw Error("cannot start a grading worker");
     if (pid == 0) {
+        dieWithParent(parent);
         close(fds[0]);
         runWorker(lab, plan, shaderDir, next, to, fds[1], options);
     }
@@ -124,16 +140,37 @@ struct Shard {
 // The lab's tests [from, to). `started`: its first worker, if it was started
 // early to run beside another; `compileErrorAt`: the test that holds the
 // lab's compiler message, once a shard has reported one.
-void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, const GradeOptions& options,
+// What a test not run because the submission's time ran out is told.
+std::string budgetMessage(const GradeOptions& options) {
+    return "not run: this submission's grading time (" + seconds(options.budgetSeconds) +
+           ") was used up, most likely by tests that timed out before it; fix those and every test runs";
+}
+
+double budgetLeft(const GradeOptions& options) {
+    return options.deadline > 0 ? options.deadline - secondsNow() : 1e9;
+}
+
+// A wall-clock bound several times a test's processor-time bound: only a
+// worker that is stuck outside the processor (a driver waiting) meets it.
+constexpr double kWallBackstop = 4;
+
+void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, const GradeOptions& given,
                 size_t from, size_t to, GradeResult& out, std::unique_ptr<WorkerPipe> started,
                 std::string& compileErrorAt) {
+    GradeOptions options = given;
     size_t next = from;
+    auto outOfBudget = [&] {
+        if (started) started->stop();
+        for (; next < to; ++next)
+            out.tests.push_back(blank(lab, plan.tests[next], Verdict::Timeout, budgetMessage(options)));
+    };
     while (next < to) {
+        if (budgetLeft(options) <= 0) return outOfBudget();
         std::unique_ptr<WorkerPipe> pipe =
             started ? std::move(started) : startWorker(lab, plan, shaderDir, next, to, options);
         WorkerPipe& worker = *pipe;
         bool timedOut = false;
-        nlohmann::json e = worker.next(options.setupSeconds, timedOut);
+        nlohmann::json e = worker.next(std::min(options.setupSeconds, budgetLeft(options)), timedOut);
         if (e.is_object() && e.contains("compile_error")) {
             // The compiler's message once, on the lab's first test; the others point there.
             if (compileErrorAt.empty()) {
@@ -149,6 +186,7 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
             return;
         }
         if (!e.is_object() || !e.contains("ready")) {
+            if (timedOut && budgetLeft(options) <= 0) return worker.stop(), outOfBudget();
             std::string why =
                 timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds) : worker.stop();
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
@@ -160,12 +198,26 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
         if (out.renderer.empty()) out.renderer = e["ready"].get<std::string>();
         while (next < to) {
             const TestSpec& spec = plan.tests[next];
-            e = worker.next(5, timedOut);  // "start" comes at once
+            const double limit = timeLimitOf(spec, options);
+            e = worker.next(std::min(30.0, budgetLeft(options)), timedOut);  // "start" comes at once
             if (e.is_object() && e.contains("start")) {
                 // Timed from when the worker began the test: it may have been
                 // running beside another lab's while that one was read.
                 double began = e.value("at", secondsNow()), spent = std::max(0.0, secondsNow() - began);
-                e = worker.next(std::max(0.0, spec.timeLimit - spent), timedOut);
+                e = worker.next(std::min(kWallBackstop * limit - spent, budgetLeft(options)), timedOut);
+            }
+            // Over its processor time, even if the result came: decided by
+            // what the test used, never by when its line was read.
+            const bool overCpu = e.is_object() && e.contains("result") && e.value("cpu", 0.0) > limit;
+            const std::string limitText =
+                seconds(limit) + " of processor time" +
+                (options.limitScale < 1 ? " (a shorter limit: an earlier test of this lab timed out)" : "");
+            if (overCpu) {
+                out.tests.push_back(
+                    blank(lab, spec, Verdict::Timeout,
+                          "used more than " + limitText + " (an endless or very long loop in a shader?)"));
+                next++;
+                continue;
             }
             if (e.is_object() && e.contains("result")) {
                 out.tests.push_back(testFromJson(e["result"]));
@@ -173,11 +225,22 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
                 continue;
             }
             // Timed out or died: this test gets the verdict, a new worker takes the rest.
-            std::string why = worker.stop();
-            out.tests.push_back(
-                blank(lab, spec, timedOut ? Verdict::Timeout : Verdict::Crash,
-                      timedOut ? "took longer than " + seconds(spec.timeLimit) + " (an endless loop in a shader?)"
-                               : (why.empty() ? "the renderer died during this test" : why)));
+            bool outOfTime = false;
+            std::string why = worker.stop(&outOfTime);
+            if (timedOut && !outOfTime && budgetLeft(options) <= 0) return outOfBudget();
+            if (outOfTime || timedOut) {
+                out.tests.push_back(
+                    blank(lab, spec, Verdict::Timeout,
+                          outOfTime ? "used more than " + limitText + " (an endless or very long loop in a shader?)"
+                                    : "took longer than " + seconds(kWallBackstop * limit) +
+                                          " by the clock without finishing (the renderer hung?)"));
+                // The loop that did it is likely in the tests after it too:
+                // they get a quarter of their time, so the budget lasts.
+                options.limitScale = std::min(options.limitScale, 0.25);
+            } else {
+                out.tests.push_back(
+                    blank(lab, spec, Verdict::Crash, why.empty() ? "the renderer died during this test" : why));
+            }
             next++;
             break;
         }
@@ -209,13 +272,32 @@ void pointAtFailingFunctions(const TestPlan& plan, std::vector<TestResult>& test
 
 }  // namespace
 
+double timeLimitOf(const TestSpec& test, const GradeOptions& options) {
+    return std::max(1.0, test.timeLimit * options.limitScale);
+}
+
+double processorSeconds() {
+    rusage use{};
+    getrusage(RUSAGE_SELF, &use);
+    auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return s(use.ru_utime) + s(use.ru_stime);
+}
+
+void dieWithParent(pid_t parent) {
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    // The parent may have died before the line above: then this one goes now.
+    if (getppid() != parent) _exit(1);
+}
+
 const char* verdictName(Verdict v) {
-    return kVerdicts[int(v)];
+    return kVerdicts[size_t(v)].name;
 }
 
 Verdict parseVerdict(const std::string& name) {
-    for (int i = 0; i < 7; ++i)
-        if (name == kVerdicts[i]) return Verdict(i);
+    for (const VerdictName& v : kVerdicts)
+        if (name == v.name) return v.verdict;
     throw Error("unknown verdict '" + name + "'");
 }
 
@@ -296,6 +378,8 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
         chosen.push_back(&plan);
     }
     if (labs.empty()) throw Error("nothing to grade: no test plan in " + projectRoot() + "/autograder/plans matches");
+    GradeOptions timed = options;
+    if (timed.budgetSeconds > 0) timed.deadline = secondsNow() + timed.budgetSeconds;
     Submission sub = collectSubmission(dir, labs, std::filesystem::temp_directory_path().string());
     GradeResult result;
     result.submission = dir, result.hash = sub.hash, result.ignored = sub.ignored, result.notes = sub.notes;
@@ -324,7 +408,7 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
             for (; atOnce > 1 && started < shards.size() && started < upTo; ++started) {
                 const Shard& sh = shards[started];
                 early[started] = startWorker(*labs[sh.lab], *chosen[sh.lab], sub.staging + "/" + labs[sh.lab]->id,
-                                             sh.from, sh.to, options);
+                                             sh.from, sh.to, timed);
             }
         };
         startAhead(atOnce);
@@ -359,21 +443,29 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
             std::string compileErrorAt;
             for (; shard < shards.size() && shards[shard].lab == i; ++shard) {
                 const Shard& sh = shards[shard];
-                gradeShard(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, options, sh.from, sh.to, result,
+                gradeShard(*labs[i], *chosen[i], sub.staging + "/" + labs[i]->id, timed, sh.from, sh.to, result,
                            std::move(early[shard]), compileErrorAt);
                 startAhead(shard + 1 + atOnce);
             }
             pointAtFailingFunctions(*chosen[i], result.tests, first);
-            // Messages name the student's file as it is in the submission, not the private copy.
+            // Messages name the student's file as it is in the submission, not
+            // the private copy, and the lab's own files from the repository's top.
             for (size_t t = first; t < result.tests.size(); ++t)
-                for (size_t at; (at = result.tests[t].output.find(sub.staging + "/")) != std::string::npos;)
-                    result.tests[t].output.erase(at, sub.staging.size() + 1);
+                for (const std::string& prefix : {sub.staging + "/", projectRoot() + "/"})
+                    for (size_t at; (at = result.tests[t].output.find(prefix)) != std::string::npos;)
+                        result.tests[t].output.erase(at, prefix.size());
         }
     } catch (...) {
         removeStaging(sub);
         throw;
     }
     removeStaging(sub);
+    // Whatever a submission's names and bytes hold, what is shown is
+    // printable UTF-8: a terminal's escape or a Latin-1 name is shown escaped.
+    result.submission = printable(result.submission, true);
+    for (std::string& name : result.ignored) name = printable(name, true);
+    for (std::string& note : result.notes) note = printable(note, true);
+    for (TestResult& t : result.tests) t.output = printable(t.output);
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
 }

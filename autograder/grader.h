@@ -1,7 +1,9 @@
 // grader.h: grading one submission. Each lab's tests run in a child process
-// (worker.cpp) with a wall-clock bound per test and a memory limit, so an
-// endless loop, a driver crash or a compile error costs that lab's tests and
-// nothing else. Grading reads the goldens in autograder/golden/, never
+// (worker.cpp) with a processor-time bound per test (the worker's threads,
+// the driver's included: the same whatever else the machine runs), a
+// wall-clock backstop, a memory limit and one budget for the whole
+// submission, so an endless loop, a driver crash or a compile error costs
+// that lab's tests and nothing else. Grading reads the goldens in autograder/golden/, never
 // solutions/.
 #pragma once
 #include <nlohmann/json.hpp>
@@ -14,9 +16,32 @@
 namespace texmap {
 
 enum class Verdict { Pass, Fail, CompileError, Timeout, Crash, Missing, Refused };
-// "pass", "fail", "compile-error", "timeout", "crash", "missing", "refused"
+// Every verdict once, in the enum's order: its name in results and its
+// column in the gradebook. A verdict added above and not here fails to compile.
+struct VerdictName {
+    Verdict verdict;
+    const char* name;    // "compile-error"
+    const char* column;  // "compile_error"
+};
+inline constexpr VerdictName kVerdicts[] = {
+    {Verdict::Pass, "pass", "passed"},
+    {Verdict::Fail, "fail", "failed"},
+    {Verdict::CompileError, "compile-error", "compile_error"},
+    {Verdict::Timeout, "timeout", "timeout"},
+    {Verdict::Crash, "crash", "crash"},
+    {Verdict::Missing, "missing", "missing"},
+    {Verdict::Refused, "refused", "refused"},
+};
+inline constexpr size_t kVerdictCount = sizeof kVerdicts / sizeof kVerdicts[0];
+static_assert(kVerdictCount == size_t(Verdict::Refused) + 1, "a verdict without a name");
+constexpr bool verdictsInOrder() {
+    for (size_t i = 0; i < kVerdictCount; ++i)
+        if (size_t(kVerdicts[i].verdict) != i) return false;
+    return true;
+}
+static_assert(verdictsInOrder(), "kVerdicts must list the verdicts in the enum's order");
 const char* verdictName(Verdict v);
-Verdict parseVerdict(const std::string& name);
+Verdict parseVerdict(const std::string& name);  // throws Error for a name not in kVerdicts
 
 struct TestResult {
     std::string lab, id, kind, name, visibility = "visible";
@@ -41,6 +66,14 @@ struct GradeOptions {
     // image test of a worker names a mistake: `texmap mutants` checks only
     // the report's first hint, which those later matches cannot change.
     bool stopMatchingOnceNamed = false;
+    // The whole submission's time, wall clock: past it the tests not yet run
+    // are timeouts with a message, and the results are still written
+    // (Gradescope shows nothing at all for a run it has to kill).
+    double budgetSeconds = 420;
+    // Set by the grader, not by a course: when the budget ends (steady clock,
+    // seconds), and the share of each test's time limit a worker started
+    // after a timeout in the lab gets (1: the whole limit).
+    double deadline = 0, limitScale = 1;
 };
 
 struct GradeResult {
@@ -53,6 +86,15 @@ struct GradeResult {
 };
 
 GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options);
+
+// A test's bound on processor time: its plan's time_limit, scaled by
+// options.limitScale, never under a second.
+double timeLimitOf(const TestSpec& test, const GradeOptions& options);
+// Seconds of processor time this process has used, all its threads together.
+double processorSeconds();
+// Makes a child process die with its parent (Linux: PR_SET_PDEATHSIG), so a
+// grader killed with -9 leaves no worker running; call right after fork().
+void dieWithParent(pid_t parent);
 
 nlohmann::json toJson(const TestResult& t);
 TestResult testFromJson(const nlohmann::json& j);

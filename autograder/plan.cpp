@@ -144,7 +144,8 @@ TestPlan loadPlan(const std::string& path) {
                 failAt(t->source(), "a rule needs a name, functions and forbid");
             for (const std::string& f : r.forbid)
                 if (!isTrackedBuiltin(f))
-                    failAt(t->source(), "forbid names '" + f + "', which is no built-in the rule check knows (glsl_calls.cpp)");
+                    failAt(t->source(),
+                           "forbid names '" + f + "', which is no built-in the rule check knows (glsl_calls.cpp)");
             plan.rules.push_back(r);
         }
     return plan;

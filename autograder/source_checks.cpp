@@ -6,9 +6,9 @@
 #include "error.h"
 #include "files.h"
 #include "glsl_calls.h"
+#include "glsl_source.h"
 #include "graded.h"
 #include "renderer.h"
-#include "glsl_source.h"
 #include "tasks.h"
 
 namespace texmap {

@@ -4,9 +4,9 @@
 // the lab's rules broken (plan.h's LabRule), read from the call graph of
 // every program the grader compiles from the files, as glslang parses it
 // (glsl_calls.h). Where that graph cannot be read, the rule's tasks are
-// refused with the reason: a rule is never passed unchecked. The probe's second look at the rules, by behaviour, is in the
-// worker: a sampler that answers differently when only the texture's own
-// sampler state changes is calling the hardware.
+// refused with the reason: a rule is never passed unchecked. The probe's second look at the rules, by behaviour, is in
+// the worker: a sampler that answers differently when only the texture's own sampler state changes is calling the
+// hardware.
 #pragma once
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,6 @@
 #include "submission.h"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -38,6 +39,7 @@ static bool readStudentFile(const fs::path& root, const fs::path& path, std::str
 // A file of the lab itself (lab.frag, scenes/...), byte for byte as shipped:
 // grading one's own labs/ folder finds them, and they are not extras.
 static bool labOwnFile(const std::string& dir, const std::string& rel) {
+    // Only a regular file, itself no link, is compared: nothing is opened through a link.
     fs::path p(rel);
     auto first = p.begin();
     if (first == p.end()) return false;
@@ -45,7 +47,7 @@ static bool labOwnFile(const std::string& dir, const std::string& rel) {
     fs::path shipped = fs::path(projectRoot()) / "labs" / inLab;
     fs::path theirs = fs::path(dir) / rel;
     std::error_code ec;
-    if (fs::is_symlink(theirs, ec) || !fs::is_regular_file(shipped, ec) || !fs::is_regular_file(theirs, ec))
+    if (fs::symlink_status(theirs, ec).type() != fs::file_type::regular || !fs::is_regular_file(shipped, ec))
         return false;
     auto size = fs::file_size(shipped, ec);
     if (ec || size > (16u << 20) || fs::file_size(theirs, ec) != size) return false;
@@ -56,15 +58,90 @@ static bool labOwnFile(const std::string& dir, const std::string& rel) {
     return bytes(shipped) == bytes(theirs);
 }
 
+// Where the lab folders are: `dir` itself, or the one folder inside it that
+// holds them (a zip of "my-labs/" unpacks so). Links are never followed.
+static fs::path labsRoot(const fs::path& dir, const std::vector<const Lab*>& labs, std::vector<std::string>& notes) {
+    auto holdsLabs = [&](const fs::path& d) {
+        std::error_code ec;
+        if (fs::symlink_status(d / "labs", ec).type() == fs::file_type::directory) return true;
+        for (const Lab* lab : labs) {
+            if (fs::symlink_status(d / lab->id, ec).type() == fs::file_type::directory) return true;
+            for (const std::string& f : lab->studentFiles)
+                if (fs::symlink_status(d / f, ec).type() == fs::file_type::regular) return true;
+        }
+        return false;
+    };
+    if (holdsLabs(dir)) return dir;
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->symlink_status(ec).type() == fs::file_type::directory && holdsLabs(it->path()))
+            found.push_back(it->path());
+    std::sort(found.begin(), found.end());
+    if (found.size() == 1) {
+        notes.push_back("your lab folders were found one level down, in " + found[0].filename().string() +
+                        "/, and graded from there");
+        return found[0];
+    }
+    if (found.size() > 1) {
+        std::string names;
+        for (const fs::path& f : found) names += (names.empty() ? "" : ", ") + f.filename().string() + "/";
+        notes.push_back("lab folders were found in several folders (" + names +
+                        "): none was graded; submit one copy of your labs");
+    }
+    return dir;
+}
+
+// Staging copies whose grader is gone (killed with -9: nothing of it ran to
+// remove them). Another grader's copy, still running, is left alone.
+static void removeStaleStaging(const std::string& stagingRoot) {
+    const std::string prefix = "texmap-submission-";
+    std::error_code ec;
+    for (fs::directory_iterator it(stagingRoot, ec), end; !ec && it != end; it.increment(ec)) {
+        std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        size_t dash = name.find('-', prefix.size());
+        std::string digits = name.substr(prefix.size(), dash == std::string::npos ? 0 : dash - prefix.size());
+        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        if (kill(pid_t(std::stol(digits)), 0) == 0 || errno != ESRCH) continue;
+        std::error_code ignored;
+        fs::remove_all(it->path(), ignored);
+    }
+}
+
 Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
                              const std::string& stagingRoot) {
     Submission sub;
     sub.source = dir;
     if (!fs::is_directory(dir)) throw Error(where(dir) + "no such submission folder");
-    std::string pattern = stagingRoot + "/texmap-submission-XXXXXX";
     fs::create_directories(stagingRoot);
+    removeStaleStaging(stagingRoot);
+    // The owner's pid in the name: a grader killed with -9 cannot clean up,
+    // and the next one knows the copy is nobody's.
+    std::string pattern = stagingRoot + "/texmap-submission-" + std::to_string(getpid()) + "-XXXXXX";
     if (!mkdtemp(pattern.data())) throw Error(where(stagingRoot) + "cannot make a staging folder");
     sub.staging = pattern;
+    try {
+        collectInto(sub, dir, labs);
+    } catch (...) {
+        removeStaging(sub);  // nothing half written is left behind
+        throw;
+    }
+    return sub;
+}
+
+// A byte-order mark (Windows editors write one) is no GLSL: removed, and said.
+static std::string withoutBom(const std::string& bytes, const std::string& rel, std::vector<std::string>& notes) {
+    if (bytes.compare(0, 3, "\xEF\xBB\xBF") != 0) return bytes;
+    notes.push_back(rel +
+                    " starts with a UTF-8 byte-order mark, which GLSL does not allow: it was removed before "
+                    "grading (save the file as UTF-8 without BOM)");
+    return bytes.substr(3);
+}
+
+void collectInto(Submission& sub, const std::string& dir, const std::vector<const Lab*>& labs) {
+    const fs::path base = labsRoot(dir, labs, sub.notes);
     std::set<std::string> used;
     std::string all;
     for (const Lab* lab : labs) {
@@ -81,20 +158,21 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
         for (const auto& [file, staged, missingName, borrowed] : wanted) {
             bool found = false;
             std::string refusal;
-            std::vector<fs::path> candidates = {fs::path(dir) / file, fs::path(dir) / "labs" / file,
-                                                fs::path(dir) / staged};
-            if (borrowed) candidates.push_back(fs::path(dir) / lab->id / staged);  // in this lab's folder, as staged
+            std::vector<fs::path> candidates = {base / file, base / "labs" / file, base / staged};
+            if (borrowed) candidates.push_back(base / lab->id / staged);  // in this lab's folder, as staged
             for (const fs::path& candidate : candidates) {
                 std::string bytes, why;
+                // Named as the student wrote it: a link's target is never resolved.
+                const std::string rel = candidate.lexically_relative(dir).string();
                 if (readStudentFile(dir, candidate, bytes, why)) {
+                    bytes = withoutBom(bytes, rel, sub.notes);
                     std::ofstream(sub.staging + "/" + lab->id + "/" + staged, std::ios::binary) << bytes;
-                    used.insert(fs::relative(candidate, dir).string());
+                    used.insert(rel);
                     all += file + '\0' + hashBytes(bytes) + '\0';
                     found = true;
                     break;
                 }
                 if (!why.empty()) {
-                    std::string rel = fs::relative(candidate, dir).string();
                     sub.notes.push_back(rel + " " + why);
                     used.insert(rel);
                     if (refusal.empty()) refusal = rel + " " + why;
@@ -112,13 +190,13 @@ Submission collectSubmission(const std::string& dir, const std::vector<const Lab
     for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::none, ec);
          it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (ec) break;
-        std::string rel = fs::relative(it->path(), dir, ec).string();
-        if (it->is_directory() && !it->is_symlink()) continue;
+        std::string rel = it->path().lexically_relative(dir).string();
+        // symlink_status: a link (a loop too) is listed as a link, never followed.
+        if (it->symlink_status(ec).type() == fs::file_type::directory) continue;
         if (used.count(rel) || labOwnFile(dir, rel)) continue;
         if (sub.ignored.size() < 1000) sub.ignored.push_back(rel);
     }
     std::sort(sub.ignored.begin(), sub.ignored.end());
-    return sub;
 }
 
 void removeStaging(const Submission& submission) {

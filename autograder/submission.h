@@ -24,9 +24,14 @@ struct Submission {
 };
 
 // Looks for each lab's student files at DIR/<lab>/<file>, DIR/labs/<lab>/<file>
-// and DIR/<file>. Creates the staging folder under `stagingRoot`.
+// and DIR/<file>, or the same one folder down when DIR holds no lab but one
+// folder inside it does. Creates the staging folder under `stagingRoot` and
+// removes it again if anything fails. Names are as written in DIR: no link is
+// followed or resolved.
 Submission collectSubmission(const std::string& dir, const std::vector<const Lab*>& labs,
                              const std::string& stagingRoot);
 void removeStaging(const Submission& submission);
+// collectSubmission's work once the staging folder exists (throws; the caller cleans up).
+void collectInto(Submission& sub, const std::string& dir, const std::vector<const Lab*>& labs);
 
 }  // namespace texmap

@@ -90,6 +90,8 @@ std::vector<std::string> contractProblems(const Task& task, const std::vector<Te
     return problems;
 }
 
+constexpr size_t kLongestTaggedLine = 400;
+
 // The stub's tags: the first `TODO(Lx.y)` of each id, the comment after it
 // (the contract) and the function defined after that.
 static void readStubs(const Lab& lab, std::vector<Task>& tasks) {
@@ -102,6 +104,10 @@ static void readStubs(const Lab& lab, std::vector<Task>& tasks) {
         int n = 0, commentLine = 0;
         for (std::string line; std::getline(in, line);) {
             ++n;
+            // labs/ is the student's own work: a line of any length is possible,
+            // and no tag or definition is that long (a regex over it could
+            // overflow the stack).
+            if (line.size() > kLongestTaggedLine) continue;
             std::smatch m;
             if (std::regex_search(line, m, tag)) {
                 bool known = false;
@@ -139,7 +145,7 @@ std::vector<Task> taskIndex(const Lab& lab) {
     for (std::string line; std::getline(handout, line);) {
         ++n;
         std::smatch m;
-        if (std::regex_match(line, m, heading))
+        if (line.size() <= kLongestTaggedLine && std::regex_match(line, m, heading))
             if (Task* t = find(tasks, m[2]); t && t->section.empty())
                 t->handout = relative(handoutPath(lab)), t->section = m[1], t->handoutLine = n;
     }

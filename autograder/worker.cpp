@@ -13,12 +13,16 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "compare.h"
 #include "context.h"
 #include "files.h"
+#include "format.h"
 #include "framebuffer.h"
 #include "functions.h"
+#include "glsl_calls.h"
+#include "glsl_source.h"
 #include "goldens.h"
 #include "graded.h"
 #include "grader.h"
@@ -39,7 +43,9 @@ Sampler nearestSampler() {
 }
 
 void send(int fd, const nlohmann::json& j) {
-    std::string line = j.dump() + "\n";
+    // Messages are made printable before they get here; replace is the
+    // backstop that keeps one stray byte from losing the whole line.
+    std::string line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     for (size_t done = 0; done < line.size();) {
         ssize_t n = write(fd, line.data() + done, line.size() - done);
         if (n <= 0) _exit(3);  // the parent is gone
@@ -74,7 +80,7 @@ class Worker {
         try {
             compileFirstProgram(from, to);
         } catch (const Error& e) {
-            send(fd_, {{"compile_error", e.what()}});
+            send(fd_, {{"compile_error", printable(explainCompileError(e.what()))}});
             _exit(0);
         }
         if (options_.matchMistakes) loadSignatures();
@@ -85,11 +91,20 @@ class Worker {
             double at = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
             send(fd_, {{"start", i}, {"at", at}});
             auto t0 = std::chrono::steady_clock::now();
+            // The kernel stops this process (SIGXCPU) once the test has used
+            // its processor time, the driver's threads' included: a bound that
+            // does not move with what else the machine runs. Whole seconds,
+            // rounded up; the parent checks the exact use from "cpu".
+            const double cpu0 = processorSeconds();
+            rlimit cpu{};
+            getrlimit(RLIMIT_CPU, &cpu);
+            cpu.rlim_cur = std::min(cpu.rlim_max, rlim_t(std::ceil(cpu0 + timeLimitOf(plan_.tests[i], options_))) + 1);
+            setrlimit(RLIMIT_CPU, &cpu);
             TestResult r;
             try {
                 r = plan_.tests[i].kind == "image" ? imageTest(plan_.tests[i]) : functionTest(plan_.tests[i]);
             } catch (const ShaderError& e) {
-                r = result(plan_.tests[i], Verdict::CompileError, e.what());
+                r = result(plan_.tests[i], Verdict::CompileError, explainCompileError(e.what()));
             } catch (const Error& e) {
                 r = result(plan_.tests[i], Verdict::Crash, std::string("grader error: ") + e.what());
             } catch (const std::bad_alloc&) {
@@ -98,7 +113,8 @@ class Worker {
                 r = result(plan_.tests[i], Verdict::Crash, std::string("the renderer failed: ") + e.what());
             }
             r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            send(fd_, {{"result", toJson(r)}});
+            r.output = printable(r.output);  // a driver's log may quote a student's bytes (#error caf\xe9)
+            send(fd_, {{"result", toJson(r)}, {"cpu", processorSeconds() - cpu0}});
         }
         _exit(0);
     }
@@ -148,6 +164,69 @@ class Worker {
         }
     }
 
+    // The compiler's message, with what it leaves a student to work out:
+    // an empty file, an error in the lab's own file that the student's
+    // caused, recursion (which the driver reports at no line).
+    std::string explainCompileError(const std::string& message) const {
+        std::string before, after;
+        for (const std::string& f : lab_.studentFiles) {
+            std::string text = stripComments(readTextFile(shaderDir_ + "/" + f, kMaxStudentFileBytes + 16));
+            if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+                before += lab_.id + "/" + f +
+                          " is empty: every error below follows from that; start again from the "
+                          "stub the lab shipped.\n";
+        }
+        size_t colon = message.find(':');
+        std::string first = message.substr(0, colon);
+        if (before.empty() && colon != std::string::npos && first.find(shaderDir_) == std::string::npos &&
+            first.rfind(lab_.folder(), 0) == 0)
+            after += "\n(This error is in the lab's own " + first.substr(lab_.folder().size() + 1) +
+                     ", which calls your functions: check that your files define each one with the stub's name and "
+                     "parameters.)";
+        if (message.find("recursion") != std::string::npos) after += recursionAt();
+        return before + message + after;
+    }
+
+    // Where a function calls itself, by way of others or not, from the call
+    // graph as glslang reads it: "deep -> deep (01-filters/filters.glsl:12)".
+    std::string recursionAt() const {
+        try {
+            GlslCallGraph graph = readCallGraph("#version 330 core\n", lab_.functionFiles(shaderDir_));
+            std::string out;
+            std::set<std::string> reported;
+            for (const auto& [start, f] : graph.functions) {
+                // Breadth first from start's callees back to start: the shortest cycle through it.
+                std::map<std::string, std::string> from;
+                std::vector<std::string> todo(f.calls.begin(), f.calls.end());
+                for (const std::string& c : todo) from[c] = start;
+                for (size_t i = 0; i < todo.size() && !from.count("\n"); ++i) {
+                    if (todo[i] == start) {
+                        from["\n"] = todo[i];
+                        break;
+                    }
+                    auto g = graph.functions.find(todo[i]);
+                    if (g == graph.functions.end()) continue;
+                    for (const std::string& c : g->second.calls)
+                        if (!from.count(c)) from[c] = todo[i], todo.push_back(c);
+                }
+                if (!from.count("\n") || reported.count(start)) continue;
+                std::vector<std::string> cycle = {start};
+                for (std::string at = from[start]; at != start; at = from[at]) cycle.push_back(at);
+                std::string path = f.name;
+                for (auto it = cycle.rbegin(); it != cycle.rend(); ++it)
+                    path += " -> " + graph.functions[*it].name, reported.insert(*it);
+                std::string where = f.where;
+                if (where.rfind(shaderDir_ + "/", 0) == 0) where = lab_.id + "/" + where.substr(shaderDir_.size() + 1);
+                out += "\n" + where + ": " + path +
+                       ": GLSL has no recursion (no function may call itself, directly or "
+                       "through others); write it as a loop";
+            }
+            return out;
+        } catch (const std::exception&) {
+            return "";
+        }
+    }
+
     void loadSignatures() {
         try {
             signatures_ = nlohmann::json::parse(readTextFile(signaturesPath(lab_.id), 16 << 20)).at("mistakes");
@@ -166,10 +245,15 @@ class Worker {
 
     TestResult imageTest(const TestSpec& s) {
         std::string blocked = findings_.blocking(s.uses);
-        if (!blocked.empty())
-            return result(s, findings_.refuses(s.uses) ? Verdict::Refused : Verdict::Fail,
-                          "scene " + s.name + ": " + blocked);
+        if (!blocked.empty() && !findings_.refuses(s.uses))
+            return result(s, Verdict::Fail, "scene " + s.name + ": " + blocked);
         GradedRender g = gradedRender(lab_, s);
+        if (!blocked.empty()) {
+            // Refused only where the driver takes the program: one it cannot
+            // compile either is a compile error, with the driver's message.
+            programs_->get(sceneDefines(g.scene, lab_, g.step));
+            return result(s, Verdict::Refused, "scene " + s.name + ": " + blocked);
+        }
         const int step = g.step;
         if (!fs::is_regular_file(g.goldenPath))
             return result(s, Verdict::Crash, g.goldenPath + " is missing: the instructor must run `texmap goldens`");
@@ -248,8 +332,12 @@ class Worker {
         const FunctionSuite* suite = findFunctionSuite(lab_.id, s.name);
         if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
         std::string blocked = findings_.blocking({suite->task});
-        if (!blocked.empty())
-            return result(s, findings_.refuses({suite->task}) ? Verdict::Refused : Verdict::Fail, s.name + ": " + blocked);
+        if (!blocked.empty() && !findings_.refuses({suite->task}))
+            return result(s, Verdict::Fail, s.name + ": " + blocked);
+        if (!blocked.empty()) {
+            compileProbe(lab_, *suite, shaderDir_);  // as above: a program the driver rejects too is a compile error
+            return result(s, Verdict::Refused, s.name + ": " + blocked);
+        }
         std::vector<FunctionCase> cases = suite->cases();
         auto early = probes_.find(suite->name());
         Program probe = early != probes_.end() ? std::move(early->second) : compileProbe(lab_, *suite, shaderDir_);

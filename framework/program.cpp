@@ -1,9 +1,10 @@
 #include "program.h"
 
+#include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
-#include <regex>
 #include <sstream>
 #include <utility>
 
@@ -20,10 +21,29 @@ void Program::setWarnings(bool on) {
 // kLinesPerFile times the number of files stays far inside an int.
 constexpr size_t kLinesPerFile = 100000;
 
+namespace {
+
+// Digits at line[i...], moved past; false when none (or too many for a line number).
+bool readNumber(const std::string& line, size_t& i, std::string& digits) {
+    size_t j = i;
+    while (j < line.size() && j - i < 12 && std::isdigit(static_cast<unsigned char>(line[j]))) ++j;
+    if (j == i || (j < line.size() && std::isdigit(static_cast<unsigned char>(line[j])))) return false;
+    digits = line.substr(i, j - i), i = j;
+    return true;
+}
+
+bool readText(const std::string& line, size_t& i, const char* text) {
+    size_t n = std::strlen(text);
+    if (line.compare(i, n, text) != 0) return false;
+    i += n;
+    return true;
+}
+
+}  // namespace
+
+// Read by hand, not by regex: a log line may quote a student's line of any
+// length (#error), and a backtracking regex over it can overflow the stack.
 std::string mapShaderLog(const std::string& log, const std::vector<std::string>& paths) {
-    static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (.*)$)");
-    static const std::regex nvidia(R"(^(\d+)\((\d+)\) ?: (.*)$)");
-    static const std::regex generic(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
     // Returns "path:line" from the reported source number and line.
     auto place = [&](const std::string& source, const std::string& line) {
         size_t n = std::stoul(source), l = std::stoul(line);
@@ -33,18 +53,23 @@ std::string mapShaderLog(const std::string& log, const std::vector<std::string>&
     };
     std::istringstream in(log);
     std::string line, out;
-    std::smatch m;
     while (std::getline(in, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
-        if (std::regex_match(line, m, mesa))
-            out += place(m[1], m[2]) + ":" + m[3].str() + ": " + m[4].str();
-        else if (std::regex_match(line, m, nvidia))
-            out += place(m[1], m[2]) + ": " + m[3].str();
-        else if (std::regex_match(line, m, generic))
-            out += place(m[2], m[3]) + ": " + (m[1] == "ERROR" ? "error: " : "warning: ") + m[4].str();
-        else
+        std::string a, b, c;
+        size_t i = 0;
+        if (readNumber(line, i, a) && readText(line, i, ":") && readNumber(line, i, b) && readText(line, i, "(") &&
+            readNumber(line, i, c) && readText(line, i, "): ")) {
+            out += place(a, b) + ":" + c + ": " + line.substr(i);  // Mesa: 0:12(5): error: ...
+        } else if (i = 0; readNumber(line, i, a) && readText(line, i, "(") && readNumber(line, i, b) &&
+                          readText(line, i, ")") && (readText(line, i, " : ") || readText(line, i, ": "))) {
+            out += place(a, b) + ": " + line.substr(i);  // NVIDIA: 0(12) : error ...
+        } else if (i = 0; (readText(line, i, "ERROR: ") || readText(line, i, "WARNING: ")) && readNumber(line, i, a) &&
+                          readText(line, i, ":") && readNumber(line, i, b) && readText(line, i, ": ")) {
+            out += place(a, b) + ": " + (line[0] == 'E' ? "error: " : "warning: ") + line.substr(i);
+        } else {
             out += line;
+        }
         out += "\n";
     }
     return out;
@@ -70,8 +95,11 @@ static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files, c
         // every message as source 0, so the file number also rides in the
         // line number: line L of file N is reported as N * kLinesPerFile + L.
         const size_t n = i + 1;
+        // A byte-order mark (Windows editors write one) is no GLSL: dropped.
+        const std::string& text = files[i].text;
+        const size_t bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
         parts.push_back("#line " + std::to_string(n * kLinesPerFile + 1) + " " + std::to_string(n) + "\n" +
-                        files[i].text + "\n");
+                        text.substr(bom) + "\n");
         paths.push_back(files[i].path);
     }
     std::vector<const char*> strings;

@@ -25,6 +25,7 @@ grader_test(diamond_reference_test "gl;slow")
 grader_test(rules_test "slow;gl")
 grader_test(grade_test "slow;gl")
 grader_test(robustness_test "slow;gl")
+grader_test(hostile_test "slow;gl;robustness")  # issue 27's attacks, each with its verdict and message
 grader_test(batch_test "slow;gl")
 grader_test(delivery_test "slow;gl" 300)  # export, Gradescope, HTML report, goldens, mutants
 if(CMAKE_SYSTEM_NAME STREQUAL Linux)

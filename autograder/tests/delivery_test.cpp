@@ -165,6 +165,8 @@ TEST(Gradescope, AGraderFailureStillLeavesValidResults) {
     nlohmann::json j = nlohmann::json::parse(test::readFile(ag.path + "/results/results.json"));
     expectGradescopeSchema(j);
     EXPECT_NE(j["output"].get<std::string>().find("could not finish"), std::string::npos);
+    // The real status, not the 0 of a finished `if`.
+    EXPECT_NE(j["output"].get<std::string>().find("exit status 1"), std::string::npos) << j["output"];
 }
 
 TEST(Report, OpensInAHeadlessBrowserWithEveryImageLoaded) {

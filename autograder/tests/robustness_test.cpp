@@ -138,7 +138,7 @@ TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     EXPECT_EQ(byId(r, "function:wrapIndex").verdict, Verdict::Pass);
     const TestResult& loop = byId(r, "image:closeup");
     EXPECT_EQ(loop.verdict, Verdict::Timeout) << loop.output;
-    EXPECT_NE(loop.output.find("longer than"), std::string::npos);
+    EXPECT_NE(loop.output.find("processor time"), std::string::npos) << loop.output;
     EXPECT_EQ(byId(r, "function:levelOfDetail").verdict, Verdict::Pass);
     EXPECT_LT(r.seconds, 30) << "the timeout must cut the loop short";
 }

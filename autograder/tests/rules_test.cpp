@@ -146,7 +146,8 @@ vec4 top(vec2 p) {
 TEST(GlslSource, ReadsHostileTextWithoutThrowing) {
     std::string longLine = "// " + std::string(200000, 'x') + "\nint f(int i) { return i; }\n";
     EXPECT_TRUE(readGlsl(longLine).functions.count("f"));
-    std::string longName = "int " + std::string(100000, 'a') + "(int i) { return " + std::string(100000, 'b') + "(i); }\n";
+    std::string longName =
+        "int " + std::string(100000, 'a') + "(int i) { return " + std::string(100000, 'b') + "(i); }\n";
     EXPECT_EQ(readGlsl(longName).functions.size(), 1u);
     // A malformed parameter list, a parameter that is no identifier, a macro that doubles at every level.
     std::string odd = "#if 0\n#define BAD(x,\n#define P(a*) a\n#endif\n";
@@ -201,9 +202,10 @@ vec3 clean(vec3 n) { return reflect(n, n); }
 }
 
 TEST(GlslCallGraph, KnowsTheTextureFamilyAndOldNamesAndRefusesWhatItCannotRead) {
-    GlslCallGraph g = graphOf("uniform sampler2D t;\nvec4 a(vec2 p) { return texture(t, p, 1.0); }\n"
-                              "vec4 b(vec2 p) { return textureGrad(t, p, vec2(0), vec2(0)); }\n"
-                              "vec4 c(vec2 p) { return texelFetch(t, ivec2(p), 0); }\n");
+    GlslCallGraph g = graphOf(
+        "uniform sampler2D t;\nvec4 a(vec2 p) { return texture(t, p, 1.0); }\n"
+        "vec4 b(vec2 p) { return textureGrad(t, p, vec2(0), vec2(0)); }\n"
+        "vec4 c(vec2 p) { return texelFetch(t, ivec2(p), 0); }\n");
     EXPECT_EQ(forbiddenCalls(g, "a", {"texture2D"}).size(), 1u);
     EXPECT_EQ(forbiddenCalls(g, "b", {"textureGrad"}).size(), 1u);
     EXPECT_TRUE(forbiddenCalls(g, "c", {"texture", "textureLod"}).empty());
