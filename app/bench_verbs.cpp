@@ -125,10 +125,10 @@ static Submissions makeSubmissions(int failingCount) {
     Submissions s;
     s.root = fs::temp_directory_path() / ("texmap-bench-" + std::to_string(getpid()));
     fs::create_directories(s.root);
-    std::vector<std::pair<const Lab*, Mistake>> all;
+    std::vector<std::pair<const Lab*, SolutionChange>> all;
     for (const Lab& lab : allLabs())
         if (chosen(lab.id))
-            for (Mistake& m : loadMistakes(lab)) all.emplace_back(&lab, std::move(m));
+            for (SolutionChange& m : loadMistakes(lab)) all.emplace_back(&lab, std::move(m));
     size_t stride = std::max<size_t>(1, all.size() / size_t(std::max(1, failingCount)));
     for (size_t i = 0; i < all.size() && int(s.failing.size()) < failingCount; i += stride) {
         fs::path dir = s.root / ("mistake-" + all[i].second.name);

@@ -50,9 +50,9 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
     fs::remove_all(projectRoot() + "/autograder/golden/" + lab.id + "/mistakes");
     nlohmann::json all = nlohmann::json::object();
     fs::path dir = fs::temp_directory_path() / ("texmap-mistake-" + std::to_string(getpid()));
-    for (const Mistake& m : loadMistakes(lab)) {
+    for (const SolutionChange& m : loadMistakes(lab)) {
         nlohmann::json sig = {
-            {"hint", m.hint}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
+            {"hint", m.text}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
         fs::remove_all(dir);
         writeMistake(lab, m, shaderDir(lab, true, ""), dir.string());
         ProgramCache programs(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here

@@ -1,7 +1,5 @@
 #include "mistakes.h"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -9,9 +7,8 @@
 #include "error.h"
 #include "files.h"
 #include "graded.h"
-#include "program.h"
-#include "submission.h"
 #include "tasks.h"
+#include "toml_reader.h"
 
 namespace texmap {
 
@@ -32,50 +29,43 @@ static std::vector<std::string> mistakeFiles(const Lab& lab) {
 
 // Known mistakes (kind "mistakes", with a hint) and correct variants (kind
 // "variants", with a note saying why they are right) share one format.
-static std::vector<Mistake> loadChangeLists(const Lab& lab, const std::string& kind, const char* textKey) {
+static std::vector<SolutionChange> loadChangeLists(const Lab& lab, const std::string& kind, const char* textKey) {
     const std::string what = kind == "mistakes" ? "a known mistake" : "a variant";
-    std::vector<Mistake> out;
+    std::vector<SolutionChange> out;
     for (const std::string& path : changeFiles(lab, kind)) {
-        toml::table t;
-        try {
-            t = toml::parse(readTextFile(path), path);
-        } catch (const toml::parse_error& e) {
-            throw Error(where(path, int(e.source().begin.line), int(e.source().begin.column)) +
-                        std::string(e.description()));
-        }
-        Mistake m{fs::path(path).stem().string(),
-                  path,
-                  t[textKey].value_or(std::string()),
-                  t["task"].value_or(std::string()),
-                  {}};
+        const toml::table root = parseToml(readTextFile(path), path);
+        TomlReader t(root, path, "");
+        SolutionChange m{fs::path(path).stem().string(), path, t.string(textKey, ""), t.string("task", ""), {}};
         if (!isTaskId(m.task)) throw Error(where(path) + what + " needs task = \"L1.3\" (the task it belongs to)");
-        while (!m.hint.empty() && std::isspace(static_cast<unsigned char>(m.hint.back()))) m.hint.pop_back();
-        if (m.hint.empty()) throw Error(where(path) + what + " needs a " + textKey);
-        const toml::array* changes = t["change"].as_array();
-        if (!changes || changes->empty()) throw Error(where(path) + what + " needs at least one [[change]]");
-        for (const toml::node& n : *changes) {
-            const toml::table* c = n.as_table();
-            MistakeChange change{(*c)["file"].value_or(std::string()), (*c)["find"].value_or(std::string()),
-                                 (*c)["replace"].value_or(std::string()), int(n.source().begin.line)};
+        while (!m.text.empty() && std::isspace(static_cast<unsigned char>(m.text.back()))) m.text.pop_back();
+        if (m.text.empty()) throw Error(where(path) + what + " needs a " + textKey);
+        const std::vector<const toml::table*> changes = t.tables("change");
+        if (changes.empty()) throw Error(where(path) + what + " needs at least one [[change]]");
+        for (const toml::table* c : changes) {
+            TomlReader r(*c, path, "change.");
+            Edit change{r.string("file", "", true), r.string("find", "", true), r.string("replace", "", true),
+                        int(c->source().begin.line)};
+            r.finish();
             if (std::find(lab.studentFiles.begin(), lab.studentFiles.end(), change.file) == lab.studentFiles.end() ||
                 change.find.empty())
                 throw Error(where(path, change.line) + "each [[change]] needs a student file of " + lab.id +
                             " and find text");
-            m.changes.push_back(change);
+            m.edits.push_back(change);
         }
+        t.finish();
         out.push_back(m);
     }
     return out;
 }
 
-std::vector<Mistake> loadMistakes(const Lab& lab) {
+std::vector<SolutionChange> loadMistakes(const Lab& lab) {
     return loadChangeLists(lab, "mistakes", "hint");
 }
-std::vector<Mistake> loadVariants(const Lab& lab) {
+std::vector<SolutionChange> loadVariants(const Lab& lab) {
     return loadChangeLists(lab, "variants", "note");
 }
 
-void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionDir, const std::string& outDir) {
+void writeMistake(const Lab& lab, const SolutionChange& m, const std::string& solutionDir, const std::string& outDir) {
     fs::create_directories(outDir);
     // The earlier lab's files as solved: a mutant changes this lab's files only.
     for (const std::string& f : lab.borrowedFiles)
@@ -83,7 +73,7 @@ void writeMistake(const Lab& lab, const Mistake& m, const std::string& solutionD
                       fs::copy_options::overwrite_existing);
     for (const std::string& file : lab.studentFiles) {
         std::string text = readTextFile(solutionDir + "/" + file);
-        for (const MistakeChange& c : m.changes) {
+        for (const Edit& c : m.edits) {
             if (c.file != file) continue;
             size_t at = text.find(c.find);
             if (at == std::string::npos || text.find(c.find, at + 1) != std::string::npos)

@@ -23,26 +23,31 @@
 
 namespace texmap {
 
-struct MistakeChange {
+// One [[change]]: `find` (exactly once in the solution's file) replaced.
+struct Edit {
     std::string file, find, replace;
     int line = 0;  // of the [[change]] in the .toml
 };
 
-struct Mistake {
-    std::string name, path, hint;
+// The lab's solution with edits: a known mistake, whose `text` is the hint
+// a student gets, or a correct variant, whose `text` is the note saying why
+// it is right.
+struct SolutionChange {
+    std::string name, path, text;
     std::string task;  // the task whose function it changes, "L1.3"
-    std::vector<MistakeChange> changes;
+    std::vector<Edit> edits;
 };
 
-std::vector<Mistake> loadMistakes(const Lab& lab);  // sorted by name; throws Error with file:line
+std::vector<SolutionChange> loadMistakes(const Lab& lab);  // sorted by name; throws Error with file:line
 // Correct solutions written another way, autograder/variants/<lab>/<name>.toml,
-// in the same format with `note` (why it is right) for `hint`: each must
+// in the same format with `note` (why it is right) for `hint`, both read into `text`: each must
 // score full marks, the mirror image of a known mistake.
-std::vector<Mistake> loadVariants(const Lab& lab);
+std::vector<SolutionChange> loadVariants(const Lab& lab);
 // Writes the lab's student files from `solutionDir` with the mistake applied
 // into `outDir`. Throws Error naming the .toml line whose `find` text the
 // solution no longer holds exactly once.
-void writeMistake(const Lab& lab, const Mistake& mistake, const std::string& solutionDir, const std::string& outDir);
+void writeMistake(const Lab& lab, const SolutionChange& change, const std::string& solutionDir,
+                  const std::string& outDir);
 std::string mistakesHash(const Lab& lab);
 std::string signaturesPath(const std::string& lab);
 std::string mistakeImagePath(const std::string& lab, const std::string& mistake, const TestSpec& test);

@@ -155,7 +155,7 @@ std::vector<Task> taskIndex(const Lab& lab) {
                 t->tests.push_back(s.id());
                 if (s.kind == "image") t->goldens.push_back(relative(goldenPath(lab.id, s)));
             }
-    for (const Mistake& m : loadMistakes(lab))
+    for (const SolutionChange& m : loadMistakes(lab))
         if (Task* t = find(tasks, m.task)) t->mistakes.push_back(m.name);
     for (const FunctionSuite* s : functionSuites(lab.id))
         if (Task* t = find(tasks, s->task)) t->suite = s->signature;
@@ -208,7 +208,7 @@ std::vector<std::string> taskIndexProblems(const Lab& lab) {
                     problems.push_back(at + " says " + s.task + " but its suite says " + suite->task);
             }
         }
-    for (const Mistake& m : loadMistakes(lab))
+    for (const SolutionChange& m : loadMistakes(lab))
         if (!known(m.task)) problems.push_back(relative(m.path) + ": task " + m.task + " is tagged by no stub");
     for (const FunctionSuite* s : functionSuites(lab.id)) {
         const Task* t = find(tasks, s->task);

@@ -30,17 +30,20 @@ struct LabStep {
 };
 
 // What a draw fixes at compile time: the step, and what a lab's `defines`
-// reads of the scene as it is now (the window's menus change samplers).
+// reads of the scene as it is now (the window's menus change samplers and
+// parameters; the scene itself is read as loaded or edited).
 struct Specialization {
     int step = 1;
+    const Scene* scene = nullptr;
     // A texture's sampler; null where the scene has no such texture.
     std::function<const Sampler*(const std::string&)> sampler = [](const std::string&) -> const Sampler* {
         return nullptr;
     };
     const std::map<std::string, float>* params = nullptr;  // the lab's parameters, as set
-    int pictures = 0;                                      // the scene's [[picture]]s
-    std::string mesh;                                      // the scene's first object's mesh
     float param(const std::string& name) const;
+    int pictures() const { return scene ? int(scene->pictures.size()) : 0; }  // the scene's [[picture]]s
+    // The scene's first object's mesh ("" for none).
+    std::string mesh() const { return scene && !scene->objects.empty() ? scene->objects[0].mesh : ""; }
 };
 
 struct LabParam {

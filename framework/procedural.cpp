@@ -67,4 +67,28 @@ std::vector<Image> makeTexelCodeLevels(int width, int height) {
     return levels;
 }
 
+const std::vector<ProceduralTexture>& proceduralTextures() {
+    static const std::vector<ProceduralTexture> list = {
+        {"checker", [](int w, int h, int cells) { return std::vector<Image>{makeCheckerboard(w, h, cells)}; }},
+        {"uvgrid", [](int w, int h, int cells) { return std::vector<Image>{makeUvGrid(w, h, cells)}; }},
+        {"sinusoid", [](int w, int h, int) { return std::vector<Image>{makeSinusoid(w, h)}; }},
+        {"texelcode", [](int w, int h, int) { return makeTexelCodeLevels(w, h); }, true},
+    };
+    return list;
+}
+
+const ProceduralTexture* findProcedural(const std::string& name) {
+    for (const ProceduralTexture& p : proceduralTextures())
+        if (name == p.name) return &p;
+    return nullptr;
+}
+
+std::string proceduralNames() {
+    std::string out;
+    const auto& list = proceduralTextures();
+    for (size_t i = 0; i < list.size(); ++i)
+        out += std::string(i == 0 ? "" : i + 1 == list.size() ? " or " : ", ") + list[i].name;
+    return out;
+}
+
 }  // namespace texmap

@@ -8,11 +8,25 @@
 //   texelCode     every texel stores its own coordinates and mip level, so
 //                 a test can tell exactly which texel and level were read
 #pragma once
+#include <string>
 #include <vector>
 
 #include "image.h"
 
 namespace texmap {
+
+// The names a scene's [[texture]] may give as `procedural`, each with what
+// makes it: the one list the scene reader checks and the renderer draws from.
+struct ProceduralTexture {
+    const char* name;  // "checker"
+    // The images to upload: level 0 alone (GL builds the chain), or, where
+    // `ownLevels`, every level (texelcode codes each level's own number).
+    std::vector<Image> (*make)(int width, int height, int cells);
+    bool ownLevels = false;
+};
+const std::vector<ProceduralTexture>& proceduralTextures();
+const ProceduralTexture* findProcedural(const std::string& name);  // null for a name not in the list
+std::string proceduralNames();                                     // "checker, uvgrid, sinusoid or texelcode"
 
 Image makeCheckerboard(int width, int height, int cells);
 Image makeUvGrid(int width, int height, int cells = 8);

@@ -12,9 +12,7 @@ namespace texmap {
 
 Image loadTextureImage(const Scene& scene, const TextureDesc& d) {
     try {
-        if (d.procedural == "checker") return makeCheckerboard(d.width, d.height, d.cells);
-        if (d.procedural == "uvgrid") return makeUvGrid(d.width, d.height, d.cells);
-        if (d.procedural == "sinusoid") return makeSinusoid(d.width, d.height);
+        if (const ProceduralTexture* p = findProcedural(d.procedural)) return p->make(d.width, d.height, d.cells)[0];
         return loadImage(d.file);
     } catch (const Error& e) {
         throw Error(where(scene.path, d.pos.line, d.pos.column) + "texture '" + d.name + "': " + e.what());
@@ -35,8 +33,9 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
                 throw Error(where(scene.path, d.pos.line, d.pos.column) + "texture '" + d.name + "': " + e.what());
             }
         } else {
-            t = d.procedural == "texelcode" ? createTexture(makeTexelCodeLevels(d.width, d.height), d.rows, d.sampler)
-                                            : createTexture(loadTextureImage(scene, d), d.rows, d.sampler);
+            const ProceduralTexture* p = findProcedural(d.procedural);
+            t = p && p->ownLevels ? createTexture(p->make(d.width, d.height, d.cells), d.rows, d.sampler)
+                                  : createTexture(loadTextureImage(scene, d), d.rows, d.sampler);
         }
         stats_.textures++;
         if (t.levels() > 1) stats_.mipChains++;
@@ -78,7 +77,7 @@ std::string sceneDefines(const Scene& scene, const Lab& lab, int step) {
     for (const LabParam& p : lab.params) params[p.name] = p.value;
     for (const auto& [name, param] : scene.params) params[name] = float(param.value);
     Specialization s;
-    s.step = step;
+    s.step = step, s.scene = &scene, s.params = &params;
     // Only the textures the renderer would create: those an object or a picture uses.
     s.sampler = [&scene](const std::string& name) -> const Sampler* {
         bool used = false;
@@ -88,22 +87,16 @@ std::string sceneDefines(const Scene& scene, const Lab& lab, int step) {
         const TextureDesc* t = used ? scene.texture(name) : nullptr;
         return t ? &t->sampler : nullptr;
     };
-    s.params = &params;
-    s.pictures = int(scene.pictures.size());
-    s.mesh = scene.objects.empty() ? "" : scene.objects[0].mesh;
     return lab.definesFor(s);
 }
 
 std::string SceneRenderer::defines(int step) const {
     Specialization s;
-    s.step = step;
+    s.step = step, s.scene = &scene_, s.params = &params_;
     s.sampler = [this](const std::string& name) -> const Sampler* {
         auto it = textures_.find(name);
         return it == textures_.end() ? nullptr : &it->second.sampler;
     };
-    s.params = &params_;
-    s.pictures = int(scene_.pictures.size());
-    s.mesh = scene_.objects.empty() ? "" : scene_.objects[0].mesh;
     return lab_.definesFor(s);
 }
 

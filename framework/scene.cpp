@@ -10,108 +10,14 @@
 #include "error.h"
 #include "files.h"
 #include "mesh.h"
+#include "procedural.h"
 #include "program.h"
+#include "toml_reader.h"
 
 namespace texmap {
 namespace {
 
-// Reads one TOML table, remembering which keys were asked for, so finish()
-// can reject the rest (a misspelt key must not be silently ignored).
-class Reader {
-  public:
-    Reader(const toml::table& table, const std::string& path, std::string context)
-        : table_(table), path_(path), context_(std::move(context)) {}
-
-    [[noreturn]] void fail(const toml::node& node, const std::string& message) const {
-        throw Error(where(path_, int(node.source().begin.line), int(node.source().begin.column)) + message);
-    }
-    [[noreturn]] void failHere(const std::string& message) const { fail(table_, message); }
-    const toml::node* node(const char* key) {
-        used_.insert(key);
-        return table_.get(key);
-    }
-    double number(const char* key, double fallback, double lo, double hi) {
-        const toml::node* n = node(key);
-        if (!n) return fallback;
-        std::optional<double> v = n->value<double>();
-        if (!v || n->is_boolean()) fail(*n, context_ + key + " must be a number");
-        if (!(*v >= lo && *v <= hi)) {
-            char range[128];
-            std::snprintf(range, sizeof range, " = %g is out of range [%g, %g]", *v, lo, hi);
-            fail(*n, context_ + key + range);
-        }
-        return *v;
-    }
-    int integer(const char* key, int fallback, int lo, int hi) {
-        const toml::node* n = node(key);
-        if (n && !n->is_integer()) fail(*n, context_ + key + " must be an integer");
-        return int(number(key, fallback, lo, hi));
-    }
-    bool boolean(const char* key, bool fallback) {
-        const toml::node* n = node(key);
-        if (!n) return fallback;
-        if (!n->is_boolean()) fail(*n, context_ + key + " must be true or false");
-        return *n->value<bool>();
-    }
-    std::string string(const char* key, const std::string& fallback, bool required = false) {
-        const toml::node* n = node(key);
-        if (!n) {
-            if (required) failHere("missing required key '" + context_ + key + "'");
-            return fallback;
-        }
-        if (!n->is_string()) fail(*n, context_ + key + " must be a string");
-        return *n->value<std::string>();
-    }
-    template <int N>
-    glm::vec<N, float> vec(const char* key, glm::vec<N, float> fallback) {
-        const toml::node* n = node(key);
-        if (!n) return fallback;
-        const toml::array* a = n->as_array();
-        if (!a || a->size() != N) fail(*n, context_ + key + " must be an array of " + std::to_string(N) + " numbers");
-        glm::vec<N, float> v;
-        for (int i = 0; i < N; ++i) {
-            std::optional<double> x = (*a)[size_t(i)].value<double>();
-            if (!x || !std::isfinite(*x)) fail((*a)[size_t(i)], context_ + key + " must hold finite numbers");
-            v[i] = float(*x);
-        }
-        return v;
-    }
-    void finish() const {
-        for (auto&& [key, value] : table_)
-            if (!used_.count(std::string(key.str())))
-                throw Error(where(path_, int(key.source().begin.line), int(key.source().begin.column)) +
-                            "unknown key '" + context_ + std::string(key.str()) + "'");
-    }
-
-  private:
-    const toml::table& table_;
-    const std::string& path_;
-    std::string context_;
-    std::set<std::string> used_;
-};
-
-const toml::table* subtable(Reader& r, const char* key) {
-    const toml::node* n = r.node(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) r.fail(*n, std::string("[") + key + "] must be a table");
-    return n->as_table();
-}
-
-// Arrays of tables: [[object]] and friends.
-std::vector<const toml::table*> tables(Reader& r, const char* key) {
-    std::vector<const toml::table*> out;
-    const toml::node* n = r.node(key);
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) r.fail(*n, std::string("'") + key + "' must be written [[" + key + "]]");
-    for (const toml::node& e : *a) {
-        if (!e.is_table()) r.fail(e, std::string("each [[") + key + "] must be a table");
-        out.push_back(e.as_table());
-    }
-    return out;
-}
-
-glm::mat4 readTransform(Reader& r) {
+glm::mat4 readTransform(TomlReader& r) {
     glm::vec3 t = r.vec<3>("translate", glm::vec3(0));
     glm::vec4 rot = r.vec<4>("rotate", glm::vec4(0, 0, 1, 0));  // degrees, then axis
     glm::vec3 s = r.vec<3>("scale", glm::vec3(1));
@@ -159,8 +65,10 @@ const char* filterName(GLenum f) {
             return "linear_mipmap_nearest";
         case GL_NEAREST_MIPMAP_LINEAR:
             return "nearest_mipmap_linear";
-        default:
+        case GL_LINEAR_MIPMAP_LINEAR:
             return "linear_mipmap_linear";
+        default:
+            throw Error("filterName: " + std::to_string(f) + " is no texture filter");
     }
 }
 
@@ -200,166 +108,181 @@ double Scene::param(const std::string& name, double fallback) const {
     return it == params.end() ? fallback : it->second.value;
 }
 
-Scene parseScene(const std::string& text, const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-        throw Error(where(path, int(e.source().begin.line), int(e.source().begin.column)) +
-                    std::string(e.description()));
-    }
-    Scene scene;
-    scene.path = path;
+namespace {
+
+// One function per table of a scene: each reads its keys and nothing else.
+void readImage(const toml::table& table, const std::string& path, Scene& scene) {
+    TomlReader r(table, path, "image.");
+    scene.width = r.integer("width", scene.width, 1, 4096);
+    scene.height = r.integer("height", scene.height, 1, 4096);
+    scene.background = r.vec<4>("background", scene.background);
+    scene.format = r.boolean("float", false) ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
+    scene.step = r.integer("step", 0, 0, 64);
+    r.finish();
+}
+
+void readCamera(const toml::table& table, const std::string& path, Scene& scene) {
+    TomlReader r(table, path, "camera.");
+    Camera& c = scene.camera;
+    c.eye = r.vec<3>("eye", c.eye);
+    c.target = r.vec<3>("target", c.target);
+    c.up = r.vec<3>("up", c.up);
+    c.fovyDegrees = float(r.number("fovy", c.fovyDegrees, 1, 179));
+    c.near = float(r.number("near", c.near, 1e-4, 1e4));
+    c.far = float(r.number("far", c.far, 1e-3, 1e6));
+    if (c.far <= c.near) r.failHere("camera.far must be larger than camera.near");
+    if (glm::length(glm::cross(c.eye - c.target, c.up)) < 1e-6f)
+        r.failHere("camera: eye, target and up must not be on one line");
+    scene.hasCamera = true;
+    r.finish();
+}
+
+void readTexture(const toml::table& table, const std::string& path, Scene& scene) {
     const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-    Reader top(root, path, "");
-    scene.lab = top.string("lab", "");
-    if (const toml::table* t = subtable(top, "image")) {
-        Reader r(*t, path, "image.");
-        scene.width = r.integer("width", scene.width, 1, 4096);
-        scene.height = r.integer("height", scene.height, 1, 4096);
-        scene.background = r.vec<4>("background", scene.background);
-        scene.format = r.boolean("float", false) ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
-        scene.step = r.integer("step", 0, 0, 64);
-        r.finish();
-    }
-    if (const toml::table* t = subtable(top, "camera")) {
-        Reader r(*t, path, "camera.");
-        Camera& c = scene.camera;
-        c.eye = r.vec<3>("eye", c.eye);
-        c.target = r.vec<3>("target", c.target);
-        c.up = r.vec<3>("up", c.up);
-        c.fovyDegrees = float(r.number("fovy", c.fovyDegrees, 1, 179));
-        c.near = float(r.number("near", c.near, 1e-4, 1e4));
-        c.far = float(r.number("far", c.far, 1e-3, 1e6));
-        if (c.far <= c.near) r.failHere("camera.far must be larger than camera.near");
-        if (glm::length(glm::cross(c.eye - c.target, c.up)) < 1e-6f)
-            r.failHere("camera: eye, target and up must not be on one line");
-        scene.hasCamera = true;
-        r.finish();
-    }
-    for (const toml::table* t : tables(top, "texture")) {
-        Reader r(*t, path, "texture.");
-        TextureDesc d;
-        d.pos = {int(t->source().begin.line), int(t->source().begin.column)};
-        d.name = r.string("name", "", true);
-        std::string file = r.string("file", "");
-        d.procedural = r.string("procedural", "");
-        if (const toml::node* n = r.node("cube")) {
-            const toml::array* a = n->as_array();
-            if (!a || a->size() != 6) r.fail(*n, "texture.cube must name six [[texture]]s: +x, -x, +y, -y, +z, -z");
-            for (const toml::node& e : *a) {
-                std::optional<std::string> face = e.value<std::string>();
-                if (!face) r.fail(e, "texture.cube must hold texture names");
-                d.cube.push_back(*face);
-            }
+    TomlReader r(table, path, "texture.");
+    TextureDesc d;
+    d.pos = {int(table.source().begin.line), int(table.source().begin.column)};
+    d.name = r.string("name", "", true);
+    std::string file = r.string("file", "");
+    d.procedural = r.string("procedural", "");
+    if (const toml::node* n = r.node("cube")) {
+        const toml::array* a = n->as_array();
+        if (!a || a->size() != 6) r.fail(*n, "texture.cube must name six [[texture]]s: +x, -x, +y, -y, +z, -z");
+        for (const toml::node& e : *a) {
+            std::optional<std::string> face = e.value<std::string>();
+            if (!face) r.fail(e, "texture.cube must hold texture names");
+            d.cube.push_back(*face);
         }
-        if (int(!file.empty()) + int(!d.procedural.empty()) + int(!d.cube.empty()) != 1)
-            r.failHere("texture '" + d.name + "' needs exactly one of 'file', 'procedural' or 'cube'");
-        if (!file.empty()) d.file = (folder / file).lexically_normal().string();
-        if (!d.procedural.empty() && d.procedural != "checker" && d.procedural != "uvgrid" &&
-            d.procedural != "sinusoid" && d.procedural != "texelcode")
-            r.fail(*r.node("procedural"),
-                   "unknown procedural texture '" + d.procedural + "' (checker, uvgrid, sinusoid or texelcode)");
-        glm::vec2 size = r.vec<2>("size", glm::vec2(64));
-        if (size.x < 1 || size.y < 1 || size.x > 4096 || size.y > 4096 || size != glm::floor(size))
-            r.fail(*r.node("size"), "texture.size must be two whole numbers from 1 to 4096");
-        d.width = int(size.x), d.height = int(size.y);
-        d.cells = r.integer("cells", 8, 1, 4096);
-        d.rows = r.boolean("flip", false) ? ImageRows::FlipToGL : ImageRows::AsStored;
-        auto glEnum = [&](const char* key, auto parse, GLenum fallback) {
-            const toml::node* n = r.node(key);
-            if (!n) return fallback;
-            if (!n->is_string()) r.fail(*n, std::string("texture.") + key + " must be a string");
-            try {
-                return parse(*n->value<std::string>());
-            } catch (const Error& e) {
-                r.fail(*n, e.what());
-            }
-        };
-        Sampler& s = d.sampler;
-        s.minFilter = glEnum(
-            "min_filter", [](const std::string& v) { return parseFilter(v, true); }, s.minFilter);
-        s.magFilter = glEnum(
-            "mag_filter", [](const std::string& v) { return parseFilter(v, false); }, s.magFilter);
-        s.wrapS = glEnum("wrap_s", parseWrap, s.wrapS);
-        s.wrapT = glEnum("wrap_t", parseWrap, s.wrapT);
-        s.border = r.vec<4>("border", s.border);
-        s.anisotropy = float(r.number("anisotropy", 1, 1, 16));
-        s.lodBias = float(r.number("lod_bias", 0, -16, 16));
-        if (scene.texture(d.name)) r.failHere("texture '" + d.name + "' is declared twice");
-        r.finish();
-        scene.textures.push_back(d);
     }
+    if (int(!file.empty()) + int(!d.procedural.empty()) + int(!d.cube.empty()) != 1)
+        r.failHere("texture '" + d.name + "' needs exactly one of 'file', 'procedural' or 'cube'");
+    if (!file.empty()) d.file = (folder / file).lexically_normal().string();
+    if (!d.procedural.empty() && !findProcedural(d.procedural))
+        r.fail(*r.node("procedural"), "unknown procedural texture '" + d.procedural + "' (" + proceduralNames() + ")");
+    glm::vec2 size = r.vec<2>("size", glm::vec2(64));
+    if (size.x < 1 || size.y < 1 || size.x > 4096 || size.y > 4096 || size != glm::floor(size))
+        r.fail(*r.node("size"), "texture.size must be two whole numbers from 1 to 4096");
+    d.width = int(size.x), d.height = int(size.y);
+    d.cells = r.integer("cells", 8, 1, 4096);
+    d.rows = r.boolean("flip", false) ? ImageRows::FlipToGL : ImageRows::AsStored;
+    auto glEnum = [&](const char* key, auto parse, GLenum fallback) {
+        const toml::node* n = r.node(key);
+        if (!n) return fallback;
+        if (!n->is_string()) r.fail(*n, std::string("texture.") + key + " must be a string");
+        try {
+            return parse(*n->value<std::string>());
+        } catch (const Error& e) {
+            r.fail(*n, e.what());
+        }
+    };
+    Sampler& s = d.sampler;
+    s.minFilter = glEnum(
+        "min_filter", [](const std::string& v) { return parseFilter(v, true); }, s.minFilter);
+    s.magFilter = glEnum(
+        "mag_filter", [](const std::string& v) { return parseFilter(v, false); }, s.magFilter);
+    s.wrapS = glEnum("wrap_s", parseWrap, s.wrapS);
+    s.wrapT = glEnum("wrap_t", parseWrap, s.wrapT);
+    s.border = r.vec<4>("border", s.border);
+    s.anisotropy = float(r.number("anisotropy", 1, 1, 16));
+    s.lodBias = float(r.number("lod_bias", 0, -16, 16));
+    if (scene.texture(d.name)) r.failHere("texture '" + d.name + "' is declared twice");
+    r.finish();
+    scene.textures.push_back(d);
+}
+
+// After every [[texture]]: a cube map's faces may be declared after it.
+void checkCubeFaces(const std::string& path, const Scene& scene) {
     for (const TextureDesc& d : scene.textures)
         for (const std::string& face : d.cube) {
             const TextureDesc* f = scene.texture(face);
-            if (!f || !f->cube.empty() || f->procedural == "texelcode" || f->rows != ImageRows::AsStored)
+            if (!f || !f->cube.empty() || (findProcedural(f->procedural) && findProcedural(f->procedural)->ownLevels) ||
+                f->rows != ImageRows::AsStored)
                 throw Error(where(path, d.pos.line, d.pos.column) + "texture '" + d.name + "': cube face '" + face +
                             "' must be a [[texture]] with a file, or a checker or uvgrid, with flip = false");
         }
-    for (const toml::table* t : tables(top, "object")) {
-        Reader r(*t, path, "object.");
-        ObjectDesc o;
-        o.mesh = r.string("mesh", "", true);
-        if (!isMeshName(o.mesh)) r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (" + meshNameList() + ")");
-        o.model2world = readTransform(r);
-        glm::vec2 uvScale = r.vec<2>("uv_scale", glm::vec2(1)), uvOffset = r.vec<2>("uv_offset", glm::vec2(0));
-        o.texMatrix = glm::mat3(glm::vec3(uvScale.x, 0, 0), glm::vec3(0, uvScale.y, 0), glm::vec3(uvOffset, 1));
-        if (const toml::node* n = r.node("textures")) {
-            const toml::array* a = n->as_array();
-            if (!a) r.fail(*n, "object.textures must be an array of texture names");
-            for (const toml::node& e : *a) {
-                std::optional<std::string> name = e.value<std::string>();
-                if (!name || !scene.texture(*name))
-                    r.fail(e, (name ? "object.textures: no [[texture]] named '" + *name + "'"
-                                    : std::string("object.textures must hold texture names")));
-                o.textures.push_back(*name);
-            }
+}
+
+void readObject(const toml::table& table, const std::string& path, Scene& scene) {
+    TomlReader r(table, path, "object.");
+    ObjectDesc o;
+    o.mesh = r.string("mesh", "", true);
+    if (!isMeshName(o.mesh)) r.fail(*r.node("mesh"), "unknown mesh '" + o.mesh + "' (" + meshNameList() + ")");
+    o.model2world = readTransform(r);
+    glm::vec2 uvScale = r.vec<2>("uv_scale", glm::vec2(1)), uvOffset = r.vec<2>("uv_offset", glm::vec2(0));
+    o.texMatrix = glm::mat3(glm::vec3(uvScale.x, 0, 0), glm::vec3(0, uvScale.y, 0), glm::vec3(uvOffset, 1));
+    if (const toml::node* n = r.node("textures")) {
+        const toml::array* a = n->as_array();
+        if (!a) r.fail(*n, "object.textures must be an array of texture names");
+        for (const toml::node& e : *a) {
+            std::optional<std::string> name = e.value<std::string>();
+            if (!name || !scene.texture(*name))
+                r.fail(e, (name ? "object.textures: no [[texture]] named '" + *name + "'"
+                                : std::string("object.textures must hold texture names")));
+            o.textures.push_back(*name);
         }
-        r.finish();
-        if (o.mesh != "square") scene.depth = true;
-        scene.objects.push_back(o);
     }
-    for (const toml::table* t : tables(top, "picture")) {
-        Reader r(*t, path, "picture.");
-        PictureDesc p;
-        p.name = r.string("name", "picture");
-        p.pos = {int(t->source().begin.line), int(t->source().begin.column)};
-        p.texture = r.string("texture", "", true);
-        if (!scene.texture(p.texture))
-            r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "'");
-        if (!scene.texture(p.texture)->cube.empty())
-            r.fail(*r.node("texture"),
-                   "picture.texture: '" + p.texture + "' is a cube map; a picture shows a 2D texture");
-        p.origin = r.vec<3>("origin", p.origin);
-        p.axisX = r.vec<3>("axis_x", p.axisX);
-        p.axisY = r.vec<3>("axis_y", p.axisY);
-        p.width = float(r.number("width", 1, 1e-6, 1e6));
-        p.height = float(r.number("height", 1, 1e-6, 1e6));
-        if (std::abs(glm::length(p.axisX) - 1) > 1e-3f || std::abs(glm::length(p.axisY) - 1) > 1e-3f ||
-            std::abs(glm::dot(p.axisX, p.axisY)) > 1e-3f)
-            r.failHere("picture axes axis_x and axis_y must be unit length and perpendicular");
-        r.finish();
-        scene.pictures.push_back(p);
+    r.finish();
+    if (o.mesh != "square") scene.depth = true;
+    scene.objects.push_back(o);
+}
+
+void readPicture(const toml::table& table, const std::string& path, Scene& scene) {
+    TomlReader r(table, path, "picture.");
+    PictureDesc p;
+    p.name = r.string("name", "picture");
+    p.pos = {int(table.source().begin.line), int(table.source().begin.column)};
+    p.texture = r.string("texture", "", true);
+    if (!scene.texture(p.texture))
+        r.fail(*r.node("texture"), "picture.texture: no [[texture]] named '" + p.texture + "'");
+    if (!scene.texture(p.texture)->cube.empty())
+        r.fail(*r.node("texture"), "picture.texture: '" + p.texture + "' is a cube map; a picture shows a 2D texture");
+    p.origin = r.vec<3>("origin", p.origin);
+    p.axisX = r.vec<3>("axis_x", p.axisX);
+    p.axisY = r.vec<3>("axis_y", p.axisY);
+    p.width = float(r.number("width", 1, 1e-6, 1e6));
+    p.height = float(r.number("height", 1, 1e-6, 1e6));
+    if (std::abs(glm::length(p.axisX) - 1) > 1e-3f || std::abs(glm::length(p.axisY) - 1) > 1e-3f ||
+        std::abs(glm::dot(p.axisX, p.axisY)) > 1e-3f)
+        r.failHere("picture axes axis_x and axis_y must be unit length and perpendicular");
+    r.finish();
+    scene.pictures.push_back(p);
+}
+
+void readLight(const toml::table& table, const std::string& path, Scene& scene) {
+    TomlReader r(table, path, "light.");
+    Light l;
+    l.position = r.vec<3>("position", l.position);
+    l.color = r.vec<3>("color", l.color);
+    r.finish();
+    scene.light = l;
+}
+
+// [params]: any name (the lab says which it knows), a finite number each.
+void readParams(const toml::table& table, const std::string& path, Scene& scene) {
+    for (auto&& [key, value] : table) {
+        std::optional<double> v = value.value<double>();
+        if (!v || value.is_boolean() || !std::isfinite(*v))
+            TomlReader(table, path, "").fail(value, "params." + std::string(key.str()) + " must be a finite number");
+        scene.params[std::string(key.str())] = {*v, {int(value.source().begin.line), int(value.source().begin.column)}};
     }
-    if (const toml::table* t = subtable(top, "light")) {
-        Reader r(*t, path, "light.");
-        Light l;
-        l.position = r.vec<3>("position", l.position);
-        l.color = r.vec<3>("color", l.color);
-        r.finish();
-        scene.light = l;
-    }
-    if (const toml::table* t = subtable(top, "params")) {
-        for (auto&& [key, value] : *t) {
-            std::optional<double> v = value.value<double>();
-            if (!v || value.is_boolean() || !std::isfinite(*v))
-                Reader(*t, path, "").fail(value, "params." + std::string(key.str()) + " must be a finite number");
-            scene.params[std::string(key.str())] = {*v,
-                                                    {int(value.source().begin.line), int(value.source().begin.column)}};
-        }
-        top.node("params");
-    }
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& path) {
+    const toml::table root = parseToml(text, path);
+    Scene scene;
+    scene.path = path;
+    TomlReader top(root, path, "");
+    scene.lab = top.string("lab", "");
+    if (const toml::table* t = top.subtable("image")) readImage(*t, path, scene);
+    if (const toml::table* t = top.subtable("camera")) readCamera(*t, path, scene);
+    for (const toml::table* t : top.tables("texture")) readTexture(*t, path, scene);
+    checkCubeFaces(path, scene);
+    for (const toml::table* t : top.tables("object")) readObject(*t, path, scene);
+    for (const toml::table* t : top.tables("picture")) readPicture(*t, path, scene);
+    if (const toml::table* t = top.subtable("light")) readLight(*t, path, scene);
+    if (const toml::table* t = top.subtable("params")) readParams(*t, path, scene);
     top.finish();
     if (scene.objects.empty()) top.failHere("a scene needs at least one [[object]]");
     return scene;

@@ -84,7 +84,7 @@ Scene parseScene(const std::string& text, const std::string& path);  // path for
 
 GLenum parseFilter(const std::string& name, bool minFilter);  // "nearest", "linear_mipmap_linear", ...
 GLenum parseWrap(const std::string& name);                    // "repeat", "mirrored_repeat", ...
-const char* filterName(GLenum filter);
+const char* filterName(GLenum filter);                        // throws Error for a value that is no filter
 const char* wrapName(GLenum wrap);
 
 }  // namespace texmap

@@ -45,9 +45,47 @@ TEST(Plan, RejectsUnknownKeysAndBadValuesWithTheirLine) {
         }
     };
     expectError("lab = \"x\"\n[[image]]\nscene = \"a\"\npoints = 1\nponts = 2\n", "5:1");
-    expectError("lab = \"x\"\n[[image]]\nscene = \"a\"\nvisibility = \"secret\"\n", "2:1");
+    expectError("lab = \"x\"\n[[image]]\nscene = \"a\"\nvisibility = \"secret\"\n", "4:14");
     expectError("lab = \"x\"\n[[function]]\npoints = 1\n", "2:1");
     expectError("[[image]]\nscene = \"a\"\n", "");
+}
+
+// One plan per kind of mistake an instructor makes in one: each is named
+// by file:line:column, never read as a default.
+TEST(Plan, EveryKindOfBadValueIsRefusedWhereItIs) {
+    test::TempDir dir;
+    struct Bad {
+        const char* text;
+        const char* where;
+        const char* says;
+    };
+    const Bad bad[] = {
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\npoints = \"2\"\n", "4:10", "points must be a number"},
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\nstep = 1.5\n", "4:8", "step must be an integer"},
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\ntolerance = 0.1\n", "4:1", "unknown key 'image.tolerance'"},
+        {"lab = \"x\"\n[[function]]\nname = \"f\"\nfail = 0.1\n", "4:1", "unknown key 'function.fail'"},
+        {"lab = \"x\"\nlabs = \"y\"\n", "2:1", "unknown key 'labs'"},
+        {"lab = \"x\"\n[[rule]]\nname = \"r\"\nfunctions = [\"f\"]\nforbid = [\"reflect\"]\nwhy = \"w\"\nwho = 1\n",
+         "7:1", "unknown key 'rule.who'"},
+        {"lab = \"x\"\n[[rule]]\nname = \"r\"\nfunctions = [\"f\"]\nforbid = [\"reflct\"]\n", "5:10", "no built-in"},
+        {"lab = \"x\"\n[[function]]\nname = \"f\"\n[[function.group]]\nname = \"g\"\nshare = 1\nstif = true\n", "7:1",
+         "unknown key 'group.stif'"},
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\ntime_limit = 0\n", "4:14", "out of range"},
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\nfailpercent = true\n", "4:15", "must be a number"},
+        {"lab = \"x\"\n[[image]]\nscene = \"a\"\nuses = \"L1.1\"\n", "4:8", "must be an array of strings"},
+        {"lab = \"x\"\nimage = 3\n", "2:9", "must be written [[image]]"},
+        {"lab = 3\n", "1:7", "lab must be a string"},
+    };
+    for (const Bad& b : bad) {
+        std::string path = dir.file("bad.toml", b.text);
+        try {
+            loadPlan(path);
+            ADD_FAILURE() << "accepted: " << b.text;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(path + ":" + b.where + ": "), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(b.says), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(Plan, EveryLabHasAPlanAHandoutScenesAndASolution) {

@@ -52,6 +52,12 @@ TEST(Scene, ParsesEveryTable) {
     EXPECT_DOUBLE_EQ(s.param("gain", 0), 2.5);
 }
 
+TEST(Scene, FilterNamesAreKnownOrRefused) {
+    EXPECT_STREQ(filterName(GL_LINEAR_MIPMAP_LINEAR), "linear_mipmap_linear");
+    EXPECT_STREQ(filterName(GL_NEAREST), "nearest");
+    EXPECT_THROW(filterName(GL_REPEAT), Error) << "a wrap mode is no filter, and must not read as trilinear";
+}
+
 TEST(Scene, FlatSquareNeedsNoDepthBuffer) {
     Scene s = parseScene("[[object]]\nmesh = \"square\"\n", "flat.toml");
     EXPECT_FALSE(s.depth);
