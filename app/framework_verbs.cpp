@@ -1,4 +1,4 @@
-// The framework's verbs: info, render, bench-context.
+// The framework's verbs: run, demo, info, render, bench-context.
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 // The autograder's verbs: grade, grade-all, goldens, export-student,
-// tasks and mutants.
+// compare, tasks and mutants.
 #include <unistd.h>
 
 #include <algorithm>
@@ -56,7 +56,8 @@ static int grade(GradeArgs& a) {
 // hint must name it; every correct variant must keep full marks; the
 // solution must pass all. All of it is graded as one class (grade-all, two
 // at a time, so no lab's last mistake leaves a core idle), each mistake and
-// variant only on its own lab.
+// variant only on its own lab's tests that check or use the task it changes
+// (the only tests its change can reach).
 static int mutants(const GradeOptions& options) {
     fs::path tmp = fs::temp_directory_path() / ("texmap-mutant-" + std::to_string(getpid()));
     fs::remove_all(tmp);
@@ -70,16 +71,17 @@ static int mutants(const GradeOptions& options) {
     fs::copy(projectRoot() + "/solutions", tmp / "class" / "00-solution", fs::copy_options::recursive);
     std::vector<TestPlan> plans = loadPlans(projectRoot());
     // One "student" per change: LAB.m-NAME for a mistake, LAB.v-NAME for a variant.
-    std::map<std::string, std::pair<std::vector<Mistake>, std::vector<Mistake>>> changes;
+    std::map<std::string, std::pair<std::vector<SolutionChange>, std::vector<SolutionChange>>> changes;
     for (const TestPlan& plan : plans) {
         const Lab& lab = findLab(plan.lab);
         auto& [mistakes, correct] = changes[lab.id];
         mistakes = loadMistakes(lab), correct = loadVariants(lab);
         for (const auto& [prefix, list] : {std::make_pair("m-", &mistakes), std::make_pair("v-", &correct)})
-            for (const Mistake& m : *list) {
+            for (const SolutionChange& m : *list) {
                 std::string student = lab.id + "." + prefix + m.name;
                 writeMistake(lab, m, shaderDir(lab, true, ""), (tmp / "class" / student / lab.id).string());
                 b.labsOf[student] = {lab.id};
+                b.tasksOf[student] = {m.task};  // graded on the tests that check or use its task
             }
     }
     if (gradeAll(b).failed) throw Error("grading the mutants failed (see above)");
@@ -98,7 +100,7 @@ static int mutants(const GradeOptions& options) {
     for (const TestPlan& plan : plans) {
         const Lab& lab = findLab(plan.lab);
         const auto& [mistakes, correct] = changes[lab.id];
-        for (const Mistake& m : mistakes) {
+        for (const SolutionChange& m : mistakes) {
             auto [r, text] = result(lab.id + ".m-" + m.name);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
@@ -118,7 +120,7 @@ static int mutants(const GradeOptions& options) {
             if (!failed.empty()) std::printf("%s\n", failed.size() > 4 ? " ..." : "");
         }
         // The mirror image: every correct variant must keep every point.
-        for (const Mistake& v : correct) {
+        for (const SolutionChange& v : correct) {
             GradeResult r = result(lab.id + ".v-" + v.name).first;
             variants++;
             bool full = r.score() == r.maxScore();
@@ -139,7 +141,6 @@ static int mutants(const GradeOptions& options) {
     return caught == total && accepted == variants && namedFirst == total && solutionPasses ? 0 : 1;
 }
 
-// The task index: per task, where its parts are; non-zero when one is missing.
 struct CompareArgs {
     std::string yours, expected;
     double fail = 0.02, failPercent = 0.5, hardFail = 1.01;  // the plans' defaults (plan.h)
@@ -168,6 +169,7 @@ static int compareVerb(const CompareArgs& a) {
     return ok ? 0 : 1;
 }
 
+// The task index: per task, where its parts are; non-zero when one is missing.
 static int tasks(const std::vector<std::string>& labs) {
     int problems = 0;
     for (const Lab& lab : allLabs()) {
@@ -239,20 +241,24 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
         return s.failed ? 1 : 0;
     });
 
-    auto gold = std::make_shared<std::pair<bool, std::string>>(false, "auto");
-    auto goldLabs = std::make_shared<std::vector<std::string>>();
+    struct GoldensArgs {
+        bool check = false;
+        std::string backend = "auto";
+        std::vector<std::string> labs;
+    };
+    auto gold = std::make_shared<GoldensArgs>();
     CLI::App* goldens = app.add_subcommand("goldens", "Render the golden images from solutions/ (or --check them)");
-    goldens->add_flag("--check", gold->first, "Only report goldens that are missing or stale");
-    goldens->add_option("--backend", gold->second, "Headless backend")->check(CLI::IsMember(backendChoices()));
-    goldens->add_option("--lab", *goldLabs, "Only this lab (repeatable)");
-    verbs.add(goldens, [gold, goldLabs] {
-        if (gold->first) {
+    goldens->add_flag("--check", gold->check, "Only report goldens that are missing or stale");
+    goldens->add_option("--backend", gold->backend, "Headless backend")->check(CLI::IsMember(backendChoices()));
+    goldens->add_option("--lab", gold->labs, "Only this lab (repeatable)");
+    verbs.add(goldens, [gold] {
+        if (gold->check) {
             auto stale = staleGoldens();
             for (const auto& s : stale) std::printf("stale: %s\n", s.c_str());
             std::printf("%s\n", stale.empty() ? "goldens are up to date" : "run `texmap goldens` to remake them");
             return stale.empty() ? 0 : 1;
         }
-        std::printf("%d golden images written\n", makeGoldens(gold->second, *goldLabs));
+        std::printf("%d golden images written\n", makeGoldens(gold->backend, gold->labs));
         return 0;
     });
 

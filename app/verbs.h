@@ -14,9 +14,9 @@ struct Verbs {
     void add(CLI::App* verb, VerbAction action) { actions.emplace_back(verb, std::move(action)); }
 };
 
-void addFrameworkVerbs(CLI::App& app, Verbs& verbs);    // info, render, bench-context, demo, run
-void addGraderVerbs(CLI::App& app, Verbs& verbs);       // grade, grade-all, goldens, export-student, mutants
-void addBenchVerbs(CLI::App& app, Verbs& verbs);        // bench-grade, bench-frames
+void addFrameworkVerbs(CLI::App& app, Verbs& verbs);  // run, demo, info, render, bench-context
+void addGraderVerbs(CLI::App& app, Verbs& verbs);  // grade, grade-all, goldens, export-student, compare, tasks, mutants
+void addBenchVerbs(CLI::App& app, Verbs& verbs);   // bench-grade, bench-frames
 void addMethodBenchVerbs(CLI::App& app, Verbs& verbs);  // bench (instructor's repository only)
 
 }  // namespace texmap

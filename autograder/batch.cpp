@@ -22,6 +22,7 @@
 #include "format.h"
 #include "formats.h"
 #include "functions.h"
+#include "glsl_calls.h"
 #include "image.h"
 #include "program.h"
 #include "report_html.h"
@@ -75,6 +76,7 @@ static void gradeOne(const BatchOptions& o, const std::string& name, const std::
     std::string dir = o.out + "/students/" + name;
     GradeOptions g = o.grade;
     if (auto labs = o.labsOf.find(name); labs != o.labsOf.end()) g.labs = labs->second;
+    if (auto tasks = o.tasksOf.find(name); tasks != o.tasksOf.end()) g.tasks = tasks->second;
     if (o.report) g.reportDir = dir + "/report";
     GradeResult r = gradeSubmission(o.submissions + "/" + name, g);
     if (o.report) writeHtmlReport(r, dir + "/report");
@@ -203,6 +205,7 @@ BatchSummary gradeAll(const BatchOptions& o) {
     loadDriver(parseBackend(o.grade.backend));  // once here, not in each worker
     startLoadingImageFiles();                   // once here, inherited by every student's grader
     prepareFunctionCases();                     // once here, not once per student
+    prepareCallGraphs();                        // glslang's built-in tables, the same
     BatchSummary summary;
     std::map<pid_t, std::string> running;
     auto reap = [&](bool block) {
@@ -216,7 +219,12 @@ BatchSummary gradeAll(const BatchOptions& o) {
         running.erase(pid);
     };
     for (const auto& name : students) {
-        std::string key = submissionKey(o.submissions + "/" + name, grader);
+        // What is graded of this student is part of the key too.
+        std::string scope;
+        for (const auto* of : {&o.labsOf, &o.tasksOf})
+            if (auto it = of->find(name); it != of->end())
+                for (const std::string& s : it->second) scope += s + '\0';
+        std::string key = submissionKey(o.submissions + "/" + name, grader + scope);
         std::string previous = o.out + "/students/" + name + "/result.json";
         try {
             if (nlohmann::json::parse(readTextFile(previous, 64 << 20)).value("key", "") == key) {

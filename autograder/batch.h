@@ -21,6 +21,9 @@ struct BatchOptions {
     // The labs graded for these students, where not grade.labs (texmap
     // mutants: each known mistake only on its own lab).
     std::map<std::string, std::vector<std::string>> labsOf;
+    // The tasks whose tests are graded for these students (grade.tasks for
+    // one): texmap mutants grades each change on the tests it can affect.
+    std::map<std::string, std::vector<std::string>> tasksOf;
 };
 
 struct BatchSummary {

@@ -124,17 +124,13 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
         plans[e.path().filename().string()] = publicPlan(e.path().string(), summary.hiddenTests, hiddenGoldens);
     // The grader's own tests need solutions/ and would only fail there; the
     // references are the answers in C++: their visible cases go instead.
-    const std::set<std::string> leaveOut = {".git",
-                                            "build",
-                                            "solutions",
-                                            "autograder/mistakes",
-                                            "autograder/variants",
-                                            "autograder/tests",
-                                            "autograder/reference",
-                                            "autograder/cases",
+    const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/variants",
+                                            "autograder/tests", "autograder/reference", "autograder/cases",
                                             "docs/bench",  // benchmarks of the solutions, for the benchmark page
                                             "bench",  // error against run time: the solutions, lab 1's sampling in C++
-                                            "out"};
+                                            "out",
+                                            // the repository's own CI: the copy gets the Classroom workflow instead
+                                            ".github/workflows/ci.yml"};
     // Pages for instructors, and the scripts that render the figures from
     // the solutions: they would only fail in a student copy.
     std::map<std::string, Image> hiddenImages;  // golden file -> image

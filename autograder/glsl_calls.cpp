@@ -177,6 +177,10 @@ std::string spliceLines(const std::string& text) {
 
 }  // namespace
 
+void prepareCallGraphs() {
+    readCallGraph("#version 330 core\n", {{"<warm-up>", "void warmUp() {}\n"}});
+}
+
 bool isTrackedBuiltin(const std::string& name) {
     if (kAliases.count(name)) return true;
     for (const auto& [op, known] : builtinNames())

@@ -29,6 +29,10 @@ struct GlslCallGraph {
 // glslang's first messages, mapped to the files, when it does not parse.
 GlslCallGraph readCallGraph(const std::string& preamble, const std::vector<ShaderFile>& files);
 
+// Builds glslang's tables of built-ins now (a first parse costs some 40 ms,
+// later ones a few): called before forking workers, each inherits them.
+void prepareCallGraphs();
+
 // Whether readCallGraph recognises `name` as a built-in (a plan may forbid
 // only those: an unknown name could never be found, a rule that never fires).
 bool isTrackedBuiltin(const std::string& name);

@@ -18,6 +18,7 @@
 #include "context.h"
 #include "error.h"
 #include "format.h"
+#include "glsl_calls.h"
 #include "image.h"
 #include "submission.h"
 
@@ -367,7 +368,19 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
     // Opened once here, while the plans and files are read, and inherited by
     // every worker: each image worker opening it again would pay each time.
     startLoadingImageFiles();
+    prepareCallGraphs();  // the rule check's built-in tables, inherited by every worker
     std::vector<TestPlan> plans = loadPlans(projectRoot());
+    if (!options.tasks.empty())
+        for (TestPlan& plan : plans) {
+            auto touched = [&](const TestSpec& t) {
+                for (const std::string& task : options.tasks)
+                    if (t.task == task || std::find(t.uses.begin(), t.uses.end(), task) != t.uses.end()) return true;
+                return false;
+            };
+            plan.tests.erase(
+                std::remove_if(plan.tests.begin(), plan.tests.end(), [&](const TestSpec& t) { return !touched(t); }),
+                plan.tests.end());
+        }
     std::vector<const Lab*> labs;
     std::vector<const TestPlan*> chosen;
     for (const TestPlan& plan : plans) {

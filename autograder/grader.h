@@ -55,6 +55,9 @@ struct GradeOptions {
     std::string backend = "auto";
     std::string reportDir;          // images for the HTML report, when set
     std::vector<std::string> labs;  // only these (empty: every lab with a plan)
+    // Only the tests that check or use one of these tasks (empty: every
+    // test): a change to one function is graded on what it can affect.
+    std::vector<std::string> tasks;
     bool matchMistakes = true;
     double memoryLimitMiB = 4096;
     double setupSeconds = 30;  // context creation and compiling, per worker

@@ -92,9 +92,6 @@ void Window::close() {
 void Window::swapBuffers() {
     glfwSwapBuffers(window_);
 }
-void Window::pollEvents() {
-    glfwPollEvents();
-}
 void Window::waitEvents(double seconds) {
     glfwWaitEventsTimeout(seconds);
 }

@@ -26,7 +26,6 @@ class Window {
     bool shouldClose() const;
     void close();
     void swapBuffers();
-    void pollEvents();
     // Sleeps until an event arrives or `seconds` pass: an idle window costs nothing.
     void waitEvents(double seconds);
     void framebufferSize(int& width, int& height) const;

@@ -27,7 +27,7 @@ grader_test(grade_test "slow;gl")
 grader_test(robustness_test "slow;gl")
 grader_test(hostile_test "slow;gl;robustness")  # issue 27's attacks, each with its verdict and message
 grader_test(batch_test "slow;gl")
-grader_test(delivery_test "slow;gl" 300)  # export, Gradescope, HTML report, goldens, mutants
+grader_test(delivery_test "slow;gl" 600)  # export, Gradescope, HTML report, goldens, mutants (5x its idle time)
 if(CMAKE_SYSTEM_NAME STREQUAL Linux)
   grader_test(platform_test "slow;gl")  # without OSMesa (LD_AUDIT: Linux), and on the hidden window
 endif()

@@ -97,5 +97,30 @@ TEST(Batch, AKilledBatchLeavesNoHalfWrittenResultAndResumes) {
     EXPECT_EQ(lines(out.path + "/gradebook.csv").size(), 7u);
 }
 
+// A resumed batch keeps only grades made by the grader as it is now: any
+// change to what grading reads (a case generator, a reference, a variant,
+// the recorded cases, a lab's own file) regrades everyone.
+TEST(Batch, ChangingWhatGradingReadsRegradesTheClass) {
+    test::PrivateRoot root("01-filters", kSmallPlan);
+    test::TempDir subs, out;
+    test::plantLab(subs.path + "/ada", "01-filters", true);
+    BatchOptions o;
+    o.submissions = subs.path, o.out = out.path, o.quiet = true;
+    EXPECT_EQ(gradeAll(o).graded, 1);
+    EXPECT_EQ(gradeAll(o).reused, 1);
+    std::string key = graderKey();
+    for (const char* file : {"autograder/suites/01-filters.cpp", "autograder/reference/01-filters.cpp",
+                             "autograder/variants/01-filters/other-form.toml", "autograder/cases/01-filters.json"}) {
+        fs::create_directories(fs::path(root.dir.path + "/" + file).parent_path());
+        root.dir.file(file, std::string("changed: ") + file);
+        std::string now = graderKey();
+        EXPECT_NE(now, key) << file;
+        key = now;
+        BatchSummary s = gradeAll(o);
+        EXPECT_EQ(s.graded, 1) << file;
+        EXPECT_EQ(s.reused, 0) << file;
+    }
+}
+
 }  // namespace
 }  // namespace texmap

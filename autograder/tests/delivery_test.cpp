@@ -31,6 +31,16 @@ TEST(Goldens, AreFreshForTheCurrentScenesAndSolutions) {
 // documented workflow syntax by a lint that needs no network (no schema can
 // be fetched here), which must refuse broken ones too, and export-student
 // must put it where GitHub looks for it.
+// The repository's own CI on every push runs what the course's CI runs.
+TEST(Classroom, TheRepositorysWorkflowRunsTheCiScript) {
+    const std::string lint = "python3 " + kRoot + "/autograder/tests/lint_workflow.py --repository ";
+    EXPECT_EQ(test::run(lint + kRoot + "/.github/workflows/ci.yml"), 0);
+    test::TempDir dir;
+    std::string text = test::readFile(kRoot + "/.github/workflows/ci.yml");
+    text.replace(text.find("bash .ci/run"), 12, "bash .ci/other");
+    EXPECT_NE(test::run(lint + dir.file("ci.yml", text) + " > /dev/null"), 0) << "a step that is not .ci/run";
+}
+
 TEST(Classroom, TheWorkflowFollowsTheWorkflowSyntaxAndTheExportPlacesIt) {
     const std::string lint = "python3 " + kRoot + "/autograder/tests/lint_workflow.py ";
     const std::string source = kRoot + "/autograder/classroom/texmap-grade.yml";

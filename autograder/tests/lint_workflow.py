@@ -4,7 +4,10 @@ documents (top-level keys, triggers, jobs, steps), with no network and no
 schema download, and that every command it runs is one the student copy
 documents. Exit status 1 with one line per problem.
 
-usage: lint_workflow.py WORKFLOW.yml
+With --repository, the workflow is the repository's own CI, whose one
+command is .ci/run.
+
+usage: lint_workflow.py [--repository] WORKFLOW.yml
 """
 import re
 import sys
@@ -25,9 +28,10 @@ USES = re.compile(r"^([A-Za-z0-9_.-]+/[A-Za-z0-9_./-]+@[A-Za-z0-9_.-]+|\./.+|doc
 JOB_ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 # What the student copy's README documents: the workflow runs nothing else.
 COMMANDS = re.compile(r"^\./texmap (grade|render|compare)( |$)")
+REPOSITORY_COMMANDS = re.compile(r"^bash \.ci/run$")
 
 
-def lint(doc):
+def lint(doc, commands=COMMANDS):
     problems = []
     if not isinstance(doc, dict):
         return ["the file is not a mapping"]
@@ -94,8 +98,9 @@ def lint(doc):
             if "run" in step:
                 for line in str(step["run"]).splitlines():
                     line = line.strip()
-                    if line and not COMMANDS.match(line):
-                        problems.append(f"{w}.run: '{line}' is no command the student copy documents")
+                    if line and not commands.match(line):
+                        problems.append(f"{w}.run: '{line}' is no command the student copy documents"
+                                        if commands is COMMANDS else f"{w}.run: '{line}' is not bash .ci/run")
             for value in step.values():
                 text = str(value)
                 if text.count("${{") != text.count("}}"):
@@ -104,17 +109,20 @@ def lint(doc):
 
 
 def main():
-    if len(sys.argv) != 2:
+    args = sys.argv[1:]
+    repository = args[:1] == ["--repository"]
+    args = args[1:] if repository else args
+    if len(args) != 1:
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
-    path = sys.argv[1]
+    path = args[0]
     try:
         with open(path, encoding="utf-8") as f:
             doc = yaml.safe_load(f)
     except (OSError, yaml.YAMLError) as e:
         print(f"{path}: {e}")
         return 1
-    problems = lint(doc)
+    problems = lint(doc, REPOSITORY_COMMANDS if repository else COMMANDS)
     for p in problems:
         print(f"{path}: {p}")
     return 1 if problems else 0

@@ -103,9 +103,17 @@ static bool startXvfb(int n) {
                static_cast<char*>(nullptr));
         _exit(127);
     }
+    // Ours only when the lock names our Xvfb: two tests whose numbers
+    // collide would otherwise both see one socket, and the first to finish
+    // would take the other's display away with its own Xvfb.
+    auto ours = [&] {
+        std::ifstream lock("/tmp/.X" + std::to_string(n) + "-lock");
+        long pid = 0;
+        return bool(lock >> pid) && pid == long(xvfb);
+    };
     for (int waited = 0; waited < 100; ++waited) {           // up to 10 s
         if (waitpid(xvfb, nullptr, WNOHANG) == xvfb) break;  // it exited: display taken
-        if (std::filesystem::exists(socket)) {
+        if (std::filesystem::exists(socket) && ours()) {
             static bool registered = false;
             if (!registered) std::atexit(stopXvfb), registered = true;
             setenv("DISPLAY", display.c_str(), 1);
