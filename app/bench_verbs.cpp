@@ -12,19 +12,19 @@
 #include <filesystem>
 #include <fstream>
 
-#include "batch.h"
-#include "context.h"
-#include "files.h"
-#include "format.h"
-#include "framebuffer.h"
-#include "functions.h"
-#include "graded.h"
-#include "grader.h"
-#include "mistakes.h"
-#include "probe.h"
-#include "renderer.h"
-#include "stats.h"
-#include "verbs.h"
+#include "app/verbs.h"
+#include "autograder/batch.h"
+#include "autograder/functions.h"
+#include "autograder/graded.h"
+#include "autograder/grader.h"
+#include "autograder/mistakes.h"
+#include "autograder/probe.h"
+#include "framework/context.h"
+#include "framework/files.h"
+#include "framework/format.h"
+#include "framework/framebuffer.h"
+#include "framework/renderer.h"
+#include "framework/stats.h"
 
 namespace texmap {
 

@@ -8,16 +8,16 @@
 #include <filesystem>
 #include <optional>
 
-#include "context.h"
-#include "error.h"
-#include "graded.h"
-#include "image.h"
-#include "lab.h"
-#include "lecture_calls.h"
-#include "renderer.h"
-#include "runner.h"
-#include "stats.h"
-#include "verbs.h"
+#include "app/verbs.h"
+#include "autograder/graded.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/image.h"
+#include "framework/lab.h"
+#include "framework/lecture_calls.h"
+#include "framework/renderer.h"
+#include "framework/runner.h"
+#include "framework/stats.h"
 
 namespace texmap {
 

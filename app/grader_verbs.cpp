@@ -8,21 +8,21 @@
 #include <filesystem>
 #include <map>
 
-#include "batch.h"
-#include "compare.h"
-#include "context.h"
-#include "error.h"
-#include "export.h"
-#include "files.h"
-#include "format.h"
-#include "formats.h"
-#include "goldens.h"
-#include "grader.h"
-#include "image.h"
-#include "mistakes.h"
-#include "report_html.h"
-#include "tasks.h"
-#include "verbs.h"
+#include "app/verbs.h"
+#include "autograder/batch.h"
+#include "autograder/compare.h"
+#include "autograder/export.h"
+#include "autograder/goldens.h"
+#include "autograder/grader.h"
+#include "autograder/mistakes.h"
+#include "autograder/report_html.h"
+#include "autograder/result_formats.h"
+#include "autograder/tasks.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/format.h"
+#include "framework/image.h"
 
 namespace texmap {
 

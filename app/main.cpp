@@ -2,8 +2,8 @@
 // autograder; every error reaches the user as one message and a non-zero exit.
 #include <cstdio>
 
-#include "error.h"
-#include "verbs.h"
+#include "app/verbs.h"
+#include "framework/error.h"
 
 int main(int argc, char** argv) {
     // Line by line also into a pipe or a log: "compiled" shows when it happens.

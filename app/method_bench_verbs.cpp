@@ -1,7 +1,7 @@
 // `texmap bench`: error against run time of the methods lab 1 teaches
 // (bench/experiments.h). Only in the instructor's repository: the bench
 // measures the solutions, and its ground truth is lab 1's sampling in C++.
-#include "verbs.h"
+#include "app/verbs.h"
 
 #ifdef TEXMAP_HAVE_BENCH
 #include <unistd.h>
@@ -11,12 +11,12 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "error.h"
-#include "experiments.h"
-#include "lab.h"
-#include "report.h"
-#include "truth.h"
-#include "view_measure.h"
+#include "bench/experiments.h"
+#include "bench/report.h"
+#include "bench/truth.h"
+#include "bench/view_measure.h"
+#include "framework/error.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

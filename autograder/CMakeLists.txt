@@ -5,15 +5,14 @@ file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suites/*.c
 file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
 add_library(texmap_suites OBJECT ${suite_sources} ${reference_sources} functions.cpp signature.cpp probe.cpp)
 target_compile_options(texmap_suites PRIVATE ${TEXMAP_WARNINGS})
-target_include_directories(texmap_suites PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/suites
-  ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+target_include_directories(texmap_suites PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_suites PUBLIC texmap_framework nlohmann_json::nlohmann_json)
 
 add_library(texmap_autograder STATIC
-  plan.cpp submission.cpp compare.cpp worker.cpp grader.cpp formats.cpp goldens.cpp
+  plan.cpp submission.cpp compare.cpp worker.cpp grader.cpp result_formats.cpp goldens.cpp
   report_html.cpp batch.cpp export.cpp mistakes.cpp graded.cpp tasks.cpp glsl_source.cpp glsl_calls.cpp source_checks.cpp)
 target_compile_options(texmap_autograder PRIVATE ${TEXMAP_WARNINGS})
-target_include_directories(texmap_autograder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(texmap_autograder PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_autograder PUBLIC texmap_suites texmap_framework
   nlohmann_json::nlohmann_json PkgConfig::TOMLPP texmap_glslang)
 

@@ -1,4 +1,4 @@
-#include "batch.h"
+#include "autograder/batch.h"
 
 #include <sys/wait.h>
 #ifdef __APPLE__
@@ -16,17 +16,17 @@
 #include <filesystem>
 #include <map>
 
-#include "context.h"
-#include "error.h"
-#include "files.h"
-#include "format.h"
-#include "formats.h"
-#include "functions.h"
-#include "glsl_calls.h"
-#include "image.h"
-#include "program.h"
-#include "report_html.h"
-#include "submission.h"
+#include "autograder/functions.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/report_html.h"
+#include "autograder/result_formats.h"
+#include "autograder/submission.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/format.h"
+#include "framework/image.h"
+#include "framework/program.h"
 
 namespace texmap {
 

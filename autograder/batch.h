@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "grader.h"
+#include "autograder/grader.h"
 
 namespace texmap {
 

@@ -1,11 +1,11 @@
-#include "compare.h"
+#include "autograder/compare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "format.h"
+#include "framework/format.h"
 
 namespace texmap {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "image.h"
+#include "framework/image.h"
 
 namespace texmap {
 

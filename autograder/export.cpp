@@ -1,4 +1,4 @@
-#include "export.h"
+#include "autograder/export.h"
 
 #include <toml++/toml.h>
 
@@ -10,17 +10,17 @@
 #include <set>
 #include <sstream>
 
-#include "compare.h"
-#include "error.h"
-#include "files.h"
-#include "formats.h"
-#include "functions.h"
-#include "goldens.h"
-#include "graded.h"
-#include "image.h"
-#include "lab.h"
-#include "plan.h"
-#include "program.h"
+#include "autograder/compare.h"
+#include "autograder/functions.h"
+#include "autograder/goldens.h"
+#include "autograder/graded.h"
+#include "autograder/plan.h"
+#include "autograder/result_formats.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/image.h"
+#include "framework/lab.h"
+#include "framework/program.h"
 
 namespace texmap {
 

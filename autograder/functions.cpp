@@ -1,4 +1,4 @@
-#include "functions.h"
+#include "autograder/functions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <set>
 #include <unordered_set>
 
-#include "error.h"
-#include "files.h"
-#include "lab.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "format.h"
-#include "plan.h"
-#include "program.h"
-#include "signature.h"
+#include "autograder/plan.h"
+#include "autograder/signature.h"
+#include "framework/format.h"
+#include "framework/program.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "glsl_calls.h"
+#include "autograder/glsl_calls.h"
 
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "program.h"
+#include "framework/program.h"
 
 namespace texmap {
 

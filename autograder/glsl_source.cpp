@@ -1,4 +1,4 @@
-#include "glsl_source.h"
+#include "autograder/glsl_source.h"
 
 #include <algorithm>
 #include <cctype>

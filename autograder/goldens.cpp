@@ -1,4 +1,4 @@
-#include "goldens.h"
+#include "autograder/goldens.h"
 
 #include <unistd.h>
 
@@ -8,18 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compare.h"
-#include "context.h"
-#include "error.h"
-#include "files.h"
-#include "formats.h"
-#include "functions.h"
-#include "graded.h"
-#include "mistakes.h"
-#include "probe.h"
-#include "renderer.h"
-#include "source_checks.h"
-#include "submission.h"
+#include "autograder/compare.h"
+#include "autograder/functions.h"
+#include "autograder/graded.h"
+#include "autograder/mistakes.h"
+#include "autograder/probe.h"
+#include "autograder/result_formats.h"
+#include "autograder/source_checks.h"
+#include "autograder/submission.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 

@@ -1,9 +1,9 @@
-#include "graded.h"
+#include "autograder/graded.h"
 
 #include <filesystem>
 
-#include "image.h"
-#include "renderer.h"
+#include "framework/image.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 

@@ -6,11 +6,11 @@
 #pragma once
 #include <string>
 
-#include "image.h"
-#include "lab.h"
-#include "plan.h"
-#include "program.h"
-#include "scene.h"
+#include "autograder/plan.h"
+#include "framework/image.h"
+#include "framework/lab.h"
+#include "framework/program.h"
+#include "framework/scene.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "grader.h"
+#include "autograder/grader.h"
 
 #include <poll.h>
 #include <sys/resource.h>
@@ -15,12 +15,12 @@
 #include <map>
 #include <memory>
 
-#include "context.h"
-#include "error.h"
-#include "format.h"
-#include "glsl_calls.h"
-#include "image.h"
-#include "submission.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/submission.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/format.h"
+#include "framework/image.h"
 
 namespace texmap {
 

@@ -1,14 +1,14 @@
-#include "mistakes.h"
+#include "autograder/mistakes.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 
-#include "error.h"
-#include "files.h"
-#include "graded.h"
-#include "tasks.h"
-#include "toml_reader.h"
+#include "autograder/graded.h"
+#include "autograder/tasks.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/toml_reader.h"
 
 namespace texmap {
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "lab.h"
-#include "plan.h"
+#include "autograder/plan.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

@@ -1,15 +1,15 @@
-#include "plan.h"
+#include "autograder/plan.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-#include "error.h"
-#include "files.h"
-#include "format.h"
-#include "glsl_calls.h"
-#include "tasks.h"
-#include "toml_reader.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/tasks.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/format.h"
+#include "framework/toml_reader.h"
 
 namespace texmap {
 

@@ -1,9 +1,9 @@
-#include "probe.h"
+#include "autograder/probe.h"
 
-#include "files.h"
-#include "framebuffer.h"
-#include "mesh.h"
-#include "texture.h"
+#include "framework/files.h"
+#include "framework/framebuffer.h"
+#include "framework/mesh.h"
+#include "framework/texture.h"
 
 namespace texmap {
 

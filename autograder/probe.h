@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "functions.h"
-#include "lab.h"
+#include "autograder/functions.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

@@ -1,10 +1,10 @@
-#include "report_html.h"
+#include "autograder/report_html.h"
 
 #include <cstdio>
 #include <filesystem>
 
-#include "files.h"
-#include "formats.h"
+#include "autograder/result_formats.h"
+#include "framework/files.h"
 
 namespace texmap {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "grader.h"
+#include "autograder/grader.h"
 
 namespace texmap {
 

@@ -1,10 +1,10 @@
-#include "signature.h"
+#include "autograder/signature.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

@@ -1,15 +1,15 @@
-#include "source_checks.h"
+#include "autograder/source_checks.h"
 
 #include <algorithm>
 #include <set>
 
-#include "error.h"
-#include "files.h"
-#include "glsl_calls.h"
-#include "glsl_source.h"
-#include "graded.h"
-#include "renderer.h"
-#include "tasks.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/glsl_source.h"
+#include "autograder/graded.h"
+#include "autograder/tasks.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "submission.h"
+#include "autograder/submission.h"
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <set>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "files.h"
-#include "lab.h"
+#include "framework/files.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

@@ -1,15 +1,15 @@
-#include "tasks.h"
+#include "autograder/tasks.h"
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 
-#include "files.h"
-#include "functions.h"
-#include "graded.h"
-#include "mistakes.h"
-#include "plan.h"
+#include "autograder/functions.h"
+#include "autograder/graded.h"
+#include "autograder/mistakes.h"
+#include "autograder/plan.h"
+#include "framework/files.h"
 
 namespace texmap {
 

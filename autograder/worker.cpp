@@ -15,21 +15,21 @@
 #include <memory>
 #include <set>
 
-#include "compare.h"
-#include "context.h"
-#include "files.h"
-#include "format.h"
-#include "framebuffer.h"
-#include "functions.h"
-#include "glsl_calls.h"
-#include "glsl_source.h"
-#include "goldens.h"
-#include "graded.h"
-#include "grader.h"
-#include "mistakes.h"
-#include "probe.h"
-#include "renderer.h"
-#include "source_checks.h"
+#include "autograder/compare.h"
+#include "autograder/functions.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/glsl_source.h"
+#include "autograder/goldens.h"
+#include "autograder/graded.h"
+#include "autograder/grader.h"
+#include "autograder/mistakes.h"
+#include "autograder/probe.h"
+#include "autograder/source_checks.h"
+#include "framework/context.h"
+#include "framework/files.h"
+#include "framework/format.h"
+#include "framework/framebuffer.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments.h"
+#include "bench/experiments.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,14 +12,14 @@
 #include <map>
 #include <sstream>
 
-#include "error.h"
-#include "format.h"
-#include "lab.h"
-#include "methods.h"
-#include "metrics.h"
-#include "renderer.h"
-#include "report.h"
-#include "truth.h"
+#include "bench/methods.h"
+#include "bench/metrics.h"
+#include "bench/report.h"
+#include "bench/truth.h"
+#include "framework/error.h"
+#include "framework/format.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
 
 namespace texmap::bench {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
-#include "shading.h"
+#include "bench/shading.h"
+#include "framework/context.h"
 
 namespace texmap::bench {
 

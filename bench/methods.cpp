@@ -1,11 +1,11 @@
-#include "methods.h"
+#include "bench/methods.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "scene.h"
-#include "stats.h"
+#include "framework/scene.h"
+#include "framework/stats.h"
 
 namespace texmap::bench {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "framebuffer.h"
-#include "lab.h"
-#include "renderer.h"
-#include "view.h"
+#include "bench/view.h"
+#include "framework/framebuffer.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
 
 namespace texmap::bench {
 

@@ -3,8 +3,8 @@
 #pragma once
 #include <vector>
 
-#include "image.h"
-#include "truth.h"
+#include "bench/truth.h"
+#include "framework/image.h"
 
 namespace texmap::bench {
 

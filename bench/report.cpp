@@ -1,4 +1,4 @@
-#include "report.h"
+#include "bench/report.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,10 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "error.h"
-#include "files.h"
-#include "format.h"
-#include "truth.h"
+#include "bench/truth.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/format.h"
 
 namespace texmap::bench {
 

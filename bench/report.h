@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments.h"
+#include "bench/experiments.h"
 
 namespace texmap::bench {
 

@@ -1,19 +1,19 @@
-#include "shading.h"
+#include "bench/shading.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "diamond_reference.h"
-#include "error.h"
-#include "format.h"
-#include "framebuffer.h"
-#include "lab.h"
-#include "methods.h"
-#include "mirror_reference.h"
-#include "renderer.h"
-#include "report.h"
+#include "autograder/reference/diamond_reference.h"
+#include "autograder/reference/mirror_reference.h"
+#include "bench/methods.h"
+#include "bench/report.h"
+#include "framework/error.h"
+#include "framework/format.h"
+#include "framework/framebuffer.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
 
 namespace texmap::bench {
 

@@ -1,4 +1,4 @@
-#include "truth.h"
+#include "bench/truth.h"
 
 #include <algorithm>
 #include <cmath>

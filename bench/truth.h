@@ -15,8 +15,8 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "image.h"
-#include "view.h"
+#include "bench/view.h"
+#include "framework/image.h"
 
 namespace texmap::bench {
 

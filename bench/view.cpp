@@ -1,6 +1,6 @@
-#include "view.h"
+#include "bench/view.h"
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap::bench {
 

@@ -10,7 +10,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "scene.h"
+#include "framework/scene.h"
 
 namespace texmap::bench {
 

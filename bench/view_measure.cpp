@@ -1,10 +1,10 @@
-#include "view_measure.h"
+#include "bench/view_measure.h"
 
-#include "format.h"
-#include "metrics.h"
-#include "procedural.h"
-#include "renderer.h"
-#include "truth.h"
+#include "bench/metrics.h"
+#include "bench/truth.h"
+#include "framework/format.h"
+#include "framework/procedural.h"
+#include "framework/renderer.h"
 
 namespace texmap::bench {
 

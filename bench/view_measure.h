@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "view_readout.h"
+#include "framework/view_readout.h"
 
 namespace texmap::bench {
 

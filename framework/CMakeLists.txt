@@ -3,7 +3,9 @@ add_library(texmap_framework STATIC
   window.cpp calls_panel.cpp scene_panel.cpp
   image.cpp texture.cpp procedural.cpp framebuffer.cpp program.cpp buffer.cpp
   mesh.cpp camera.cpp scene.cpp lab.cpp renderer.cpp runner.cpp view_readout.cpp)
-target_include_directories(texmap_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Every include names its header from the repository's top ("framework/lab.h"),
+# so each says its layer (framework/tests/layers_test.cpp).
+target_include_directories(texmap_framework PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(texmap_framework PRIVATE ${TEXMAP_WARNINGS})
 target_compile_definitions(texmap_framework PUBLIC
   TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLM_FORCE_SILENT_WARNINGS)
@@ -16,6 +18,7 @@ target_link_libraries(texmap_framework PUBLIC glad glm::glm
 add_library(texmap_image_module MODULE image_module.cpp)
 target_compile_options(texmap_image_module PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(texmap_image_module PRIVATE PkgConfig::OIIO)
+target_include_directories(texmap_image_module PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(texmap_image_module PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(texmap_framework PRIVATE
   TEXMAP_IMAGE_MODULE="$<TARGET_FILE:texmap_image_module>"

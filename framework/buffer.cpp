@@ -1,8 +1,8 @@
-#include "buffer.h"
+#include "framework/buffer.h"
 
 #include <utility>
 
-#include "lecture_calls.h"
+#include "framework/lecture_calls.h"
 
 namespace texmap {
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "gl.h"
+#include "framework/gl.h"
 
 namespace texmap {
 

@@ -1,10 +1,10 @@
-#include "calls_panel.h"
+#include "framework/calls_panel.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 
-#include "panel_text.h"
+#include "framework/panel_text.h"
 
 namespace texmap {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lecture_calls.h"
+#include "framework/lecture_calls.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "camera.h"
+#include "framework/camera.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "context.h"
+#include "framework/context.h"
 
 #include <cstdlib>
 
-#include "error.h"
-#include "gl.h"
+#include "framework/error.h"
+#include "framework/gl.h"
 
 namespace texmap {
 

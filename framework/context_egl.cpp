@@ -1,8 +1,8 @@
 // The EGL backend: no window system at all. Mesa's surfaceless platform first
 // (llvmpipe on any Linux box), then the device platform (NVIDIA's EGL, or a
 // GPU's render node). libEGL is opened with dlopen, like libOSMesa.
-#include "context.h"
-#include "error.h"
+#include "framework/context.h"
+#include "framework/error.h"
 
 #if !__has_include(<EGL/egl.h>)
 // macOS, or a Linux box without libegl-dev: the backend says so when asked for.
@@ -18,7 +18,7 @@ std::unique_ptr<HeadlessContext> createEGLContext() {
 
 #include <cstring>
 
-#include "gl.h"
+#include "framework/gl.h"
 
 namespace texmap {
 namespace {

@@ -4,12 +4,12 @@
 // GL/osmesa.h, so the build needs no OSMesa headers either (libosmesa6-dev is
 // gone where Mesa is 25.1 or newer). Values as in Mesa's osmesa.h (checked
 // against Debian 12's, Mesa 22.3).
-#include "gl.h"
+#include "framework/gl.h"
 
 #include <dlfcn.h>
 
-#include "context.h"
-#include "error.h"
+#include "framework/context.h"
+#include "framework/error.h"
 
 namespace texmap {
 namespace {

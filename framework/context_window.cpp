@@ -3,15 +3,15 @@
 // macOS (no OSMesa, no EGL there), and a fallback wherever a display exists
 // but neither library works. It needs a display: X11 or Wayland (Xvfb will
 // do), or a logged-in macOS session.
-#include "gl.h"  // before GLFW, which must not pull in a system GL header
+#include "framework/gl.h"  // before GLFW, which must not pull in a system GL header
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
 
-#include "context.h"
-#include "error.h"
-#include "window.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/window.h"
 
 namespace texmap {
 namespace {

@@ -1,4 +1,4 @@
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

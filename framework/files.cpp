@@ -1,4 +1,4 @@
-#include "files.h"
+#include "framework/files.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

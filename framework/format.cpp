@@ -1,4 +1,4 @@
-#include "format.h"
+#include "framework/format.h"
 
 #include <cstdarg>
 #include <cstdio>

@@ -1,10 +1,10 @@
-#include "framebuffer.h"
+#include "framework/framebuffer.h"
 
 #include <cstdio>
 #include <utility>
 #include <vector>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

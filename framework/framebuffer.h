@@ -2,8 +2,8 @@
 // buffer only when asked for. read() returns an image with the top row first,
 // the way image files and the grader expect.
 #pragma once
-#include "gl.h"
-#include "image.h"
+#include "framework/gl.h"
+#include "framework/image.h"
 
 namespace texmap {
 

@@ -1,8 +1,8 @@
-#include "gl.h"
+#include "framework/gl.h"
 
 #include <cstdio>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

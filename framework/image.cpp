@@ -1,4 +1,4 @@
-#include "image.h"
+#include "framework/image.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -14,8 +14,8 @@
 #include <mutex>
 #include <thread>
 
-#include "error.h"
-#include "image_module.h"
+#include "framework/error.h"
+#include "framework/image_module.h"
 
 namespace texmap {
 

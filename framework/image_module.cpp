@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "image_module.h"
+#include "framework/image_module.h"
 
 namespace {
 

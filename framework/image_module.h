@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "image.h"
+#include "framework/image.h"
 
 namespace texmap {
 

@@ -1,11 +1,11 @@
-#include "lab.h"
+#include "framework/lab.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
-#include "error.h"
-#include "files.h"
+#include "framework/error.h"
+#include "framework/files.h"
 
 namespace texmap {
 

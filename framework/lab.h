@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "image.h"
-#include "program.h"
-#include "scene.h"
-#include "texture.h"
+#include "framework/image.h"
+#include "framework/program.h"
+#include "framework/scene.h"
+#include "framework/texture.h"
 
 namespace texmap {
 

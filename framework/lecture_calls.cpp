@@ -3,7 +3,7 @@
 // filters and wrapping, bind it to a unit a sampler uniform reads, and feed
 // the texture coordinates to the vertex shader. Each function also writes
 // its call into the log being recorded, if any (lecture_calls.h).
-#include "lecture_calls.h"
+#include "framework/lecture_calls.h"
 
 #include <cstdarg>
 #include <cstdio>

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "gl.h"
+#include "framework/gl.h"
 
 namespace texmap {
 

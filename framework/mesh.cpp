@@ -1,9 +1,9 @@
-#include "mesh.h"
+#include "framework/mesh.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

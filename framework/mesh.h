@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "buffer.h"
+#include "framework/buffer.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "procedural.h"
+#include "framework/procedural.h"
 
 #include <algorithm>
 #include <cmath>

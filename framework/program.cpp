@@ -1,4 +1,4 @@
-#include "program.h"
+#include "framework/program.h"
 
 #include <cctype>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <utility>
 
-#include "files.h"
+#include "framework/files.h"
 
 namespace texmap {
 

@@ -15,8 +15,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "error.h"
-#include "gl.h"
+#include "framework/error.h"
+#include "framework/gl.h"
 
 namespace texmap {
 

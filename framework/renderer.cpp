@@ -1,12 +1,12 @@
-#include "renderer.h"
+#include "framework/renderer.h"
 
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "error.h"
-#include "framebuffer.h"
-#include "lecture_calls.h"
-#include "procedural.h"
+#include "framework/error.h"
+#include "framework/framebuffer.h"
+#include "framework/lecture_calls.h"
+#include "framework/procedural.h"
 
 namespace texmap {
 

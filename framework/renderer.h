@@ -17,11 +17,11 @@
 #include <memory>
 #include <string>
 
-#include "camera.h"
-#include "lab.h"
-#include "mesh.h"
-#include "scene.h"
-#include "texture.h"
+#include "framework/camera.h"
+#include "framework/lab.h"
+#include "framework/mesh.h"
+#include "framework/scene.h"
+#include "framework/texture.h"
 
 namespace texmap {
 

@@ -1,6 +1,6 @@
-#include "runner.h"
+#include "framework/runner.h"
 
-#include "gl.h"  // before GLFW and ImGui's GLFW backend
+#include "framework/gl.h"  // before GLFW and ImGui's GLFW backend
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -16,15 +16,15 @@
 #include <memory>
 #include <optional>
 
-#include "calls_panel.h"
-#include "format.h"
-#include "framebuffer.h"
-#include "lab.h"
-#include "panel_text.h"
-#include "renderer.h"
-#include "scene_panel.h"
-#include "view_readout.h"
-#include "window.h"
+#include "framework/calls_panel.h"
+#include "framework/format.h"
+#include "framework/framebuffer.h"
+#include "framework/lab.h"
+#include "framework/panel_text.h"
+#include "framework/renderer.h"
+#include "framework/scene_panel.h"
+#include "framework/view_readout.h"
+#include "framework/window.h"
 
 namespace texmap {
 namespace {

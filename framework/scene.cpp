@@ -1,4 +1,4 @@
-#include "scene.h"
+#include "framework/scene.h"
 
 #include <toml++/toml.h>
 
@@ -7,12 +7,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
-#include "error.h"
-#include "files.h"
-#include "mesh.h"
-#include "procedural.h"
-#include "program.h"
-#include "toml_reader.h"
+#include "framework/error.h"
+#include "framework/files.h"
+#include "framework/mesh.h"
+#include "framework/procedural.h"
+#include "framework/program.h"
+#include "framework/toml_reader.h"
 
 namespace texmap {
 namespace {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "camera.h"
-#include "framebuffer.h"
-#include "texture.h"
+#include "framework/camera.h"
+#include "framework/framebuffer.h"
+#include "framework/texture.h"
 
 namespace texmap {
 

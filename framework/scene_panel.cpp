@@ -1,11 +1,11 @@
-#include "scene_panel.h"
+#include "framework/scene_panel.h"
 
 #include <imgui.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
-#include "mesh.h"
+#include "framework/mesh.h"
 
 namespace texmap {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <map>
 
-#include "scene.h"
+#include "framework/scene.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "texture.h"
+#include "framework/texture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "error.h"
-#include "lecture_calls.h"
+#include "framework/error.h"
+#include "framework/lecture_calls.h"
 
 namespace texmap {
 

@@ -6,8 +6,8 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
-#include "gl.h"
-#include "image.h"
+#include "framework/gl.h"
+#include "framework/image.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "view_readout.h"
+#include "framework/view_readout.h"
 
 #include <chrono>
 

@@ -9,8 +9,8 @@
 #include <map>
 #include <string>
 
-#include "image.h"
-#include "scene.h"
+#include "framework/image.h"
+#include "framework/scene.h"
 
 namespace texmap {
 

@@ -1,12 +1,12 @@
-#include "window.h"
+#include "framework/window.h"
 
-#include "gl.h"  // before GLFW, which must not pull in a system GL header
+#include "framework/gl.h"  // before GLFW, which must not pull in a system GL header
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 

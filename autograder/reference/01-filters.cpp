@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "code_textures.h"
-#include "functions.h"
-#include "sampling.h"
+#include "autograder/functions.h"
+#include "autograder/reference/sampling.h"
+#include "autograder/suites/code_textures.h"
 
 namespace texmap {
 namespace {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "functions.h"
-#include "sampling.h"
+#include "autograder/functions.h"
+#include "autograder/reference/sampling.h"
 
 namespace texmap {
 namespace {

@@ -4,9 +4,9 @@
 // and the GL bilinear rule for the picture lookup.
 #include <cmath>
 
-#include "error.h"
-#include "functions.h"
-#include "sampling.h"
+#include "autograder/functions.h"
+#include "autograder/reference/sampling.h"
+#include "framework/error.h"
 
 namespace texmap {
 namespace {

@@ -4,8 +4,8 @@
 // for unpolarized light and Peter's dispersion formula for diamond.
 #include <cmath>
 
-#include "error.h"
-#include "functions.h"
+#include "autograder/functions.h"
+#include "framework/error.h"
 
 namespace texmap {
 namespace {

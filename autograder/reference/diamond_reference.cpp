@@ -1,11 +1,11 @@
-#include "diamond_reference.h"
+#include "autograder/reference/diamond_reference.h"
 
 #include <cmath>
 
-#include "error.h"
-#include "mesh.h"
-#include "picture_reference.h"
-#include "renderer.h"
+#include "autograder/reference/picture_reference.h"
+#include "framework/error.h"
+#include "framework/mesh.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 namespace {

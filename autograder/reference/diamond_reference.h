@@ -4,7 +4,7 @@
 // its exits and bounces, Schlick's weight and dispersion; the pictures are
 // read as GL's LINEAR lookup at level 0. The answers: never exported.
 #pragma once
-#include "mirror_reference.h"
+#include "autograder/reference/mirror_reference.h"
 
 namespace texmap {
 

@@ -1,10 +1,10 @@
-#include "mirror_reference.h"
+#include "autograder/reference/mirror_reference.h"
 
 #include <cmath>
 
-#include "error.h"
-#include "picture_reference.h"
-#include "renderer.h"
+#include "autograder/reference/picture_reference.h"
+#include "framework/error.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 namespace {

@@ -4,7 +4,7 @@
 // only the shading is compared: the lecture's formulas, and GL's LINEAR
 // lookup of the picture at level 0. The answers: never exported.
 #pragma once
-#include "lab.h"
+#include "framework/lab.h"
 
 namespace texmap {
 

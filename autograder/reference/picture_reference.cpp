@@ -1,10 +1,10 @@
-#include "picture_reference.h"
+#include "autograder/reference/picture_reference.h"
 
 #include <cmath>
 
-#include "error.h"
-#include "framebuffer.h"
-#include "renderer.h"
+#include "framework/error.h"
+#include "framework/framebuffer.h"
+#include "framework/renderer.h"
 
 namespace texmap {
 

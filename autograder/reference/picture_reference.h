@@ -6,8 +6,8 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "program.h"
-#include "scene.h"
+#include "framework/program.h"
+#include "framework/scene.h"
 
 namespace texmap {
 

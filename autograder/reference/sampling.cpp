@@ -1,4 +1,4 @@
-#include "sampling.h"
+#include "autograder/reference/sampling.h"
 
 #include <algorithm>
 #include <cmath>

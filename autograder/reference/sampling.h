@@ -7,7 +7,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "code_textures.h"
+#include "autograder/suites/code_textures.h"
 
 namespace texmap::sampling {
 

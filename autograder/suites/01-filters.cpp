@@ -2,8 +2,8 @@
 // signature and the texel-code textures its sampler input reads. Their cases
 // and expected values are the references' (autograder/reference/), or, in a
 // student copy, the visible cases export-student recorded.
-#include "code_textures.h"
-#include "functions.h"
+#include "autograder/functions.h"
+#include "autograder/suites/code_textures.h"
 
 namespace texmap {
 namespace {

@@ -1,8 +1,8 @@
 // Lab 2's function tests as the student sees them: signatures, the texture
 // lookupFace reads, and how the texture matrix is applied. Cases and
 // expected values: autograder/reference/, or the recorded visible cases.
-#include "code_textures.h"
-#include "functions.h"
+#include "autograder/functions.h"
+#include "autograder/suites/code_textures.h"
 
 namespace texmap {
 namespace {

@@ -2,9 +2,9 @@
 // pictureColor reads, and how the matrices and the intersection are tested
 // as the lab uses them. Cases and expected values: autograder/reference/,
 // or the recorded visible cases.
-#include "functions.h"
-#include "procedural.h"
-#include "texture.h"
+#include "autograder/functions.h"
+#include "framework/procedural.h"
+#include "framework/texture.h"
 
 namespace texmap {
 namespace {

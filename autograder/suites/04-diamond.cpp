@@ -1,7 +1,7 @@
 // Lab 4's function tests as the student sees them: the signatures, and how
 // the refraction and the exits are tested as the lab uses them. Cases and
 // expected values: autograder/reference/, or the recorded visible cases.
-#include "functions.h"
+#include "autograder/functions.h"
 
 namespace texmap {
 namespace {

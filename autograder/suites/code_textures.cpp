@@ -1,12 +1,12 @@
-#include "code_textures.h"
+#include "autograder/suites/code_textures.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "procedural.h"
-#include "scene.h"
-#include "texture.h"
+#include "framework/procedural.h"
+#include "framework/scene.h"
+#include "framework/texture.h"
 
 namespace texmap::codes {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "functions.h"
-#include "texture.h"
+#include "autograder/functions.h"
+#include "framework/texture.h"
 
 namespace texmap::codes {
 

@@ -1,6 +1,6 @@
 // Grading a class: a gradebook row per student, reruns that regrade only
 // what changed, and nothing half written when the batch is killed.
-#include "batch.h"
+#include "autograder/batch.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <thread>
 
-#include "grader_test_util.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,4 +1,4 @@
-#include "compare.h"
+#include "autograder/compare.h"
 
 #include <gtest/gtest.h>
 

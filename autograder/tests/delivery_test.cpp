@@ -8,11 +8,11 @@
 #include <set>
 #include <sstream>
 
-#include "export.h"
-#include "goldens.h"
-#include "grader.h"
-#include "grader_test_util.h"
-#include "report_html.h"
+#include "autograder/export.h"
+#include "autograder/goldens.h"
+#include "autograder/grader.h"
+#include "autograder/report_html.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

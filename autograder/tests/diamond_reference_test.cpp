@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "context.h"
-#include "diamond_reference.h"
-#include "test_util.h"
+#include "autograder/reference/diamond_reference.h"
+#include "framework/context.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,16 +1,16 @@
 // The solution's functions against the double-precision references, and the
 // solution's samplers against llvmpipe's own, on the same input grids.
-#include "functions.h"
+#include "autograder/functions.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "context.h"
-#include "plan.h"
-#include "probe.h"
-#include "procedural.h"
-#include "texture.h"
+#include "autograder/plan.h"
+#include "autograder/probe.h"
+#include "framework/context.h"
+#include "framework/procedural.h"
+#include "framework/texture.h"
 
 namespace texmap {
 namespace {

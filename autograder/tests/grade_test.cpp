@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 
-#include "grader.h"
-#include "grader_test_util.h"
-#include "image.h"
+#include "autograder/grader.h"
+#include "autograder/tests/grader_test_util.h"
+#include "framework/image.h"
 
 namespace texmap {
 namespace {

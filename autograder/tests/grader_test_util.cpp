@@ -1,4 +1,4 @@
-#include "grader_test_util.h"
+#include "autograder/tests/grader_test_util.h"
 
 #include <sys/wait.h>
 #include <unistd.h>

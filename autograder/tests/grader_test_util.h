@@ -3,8 +3,8 @@
 #include <functional>
 #include <string>
 
-#include "grader.h"
-#include "test_util.h"
+#include "autograder/grader.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap::test {
 

@@ -16,13 +16,13 @@
 #include <sstream>
 #include <thread>
 
-#include "batch.h"
-#include "files.h"
-#include "formats.h"
-#include "grader.h"
-#include "grader_test_util.h"
-#include "plan.h"
-#include "source_checks.h"
+#include "autograder/batch.h"
+#include "autograder/grader.h"
+#include "autograder/plan.h"
+#include "autograder/result_formats.h"
+#include "autograder/source_checks.h"
+#include "autograder/tests/grader_test_util.h"
+#include "framework/files.h"
 
 namespace texmap {
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "context.h"
-#include "mirror_reference.h"
-#include "test_util.h"
+#include "autograder/reference/mirror_reference.h"
+#include "framework/context.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

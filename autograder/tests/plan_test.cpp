@@ -1,10 +1,10 @@
-#include "plan.h"
+#include "autograder/plan.h"
 
 #include <gtest/gtest.h>
 
-#include "error.h"
-#include "lab.h"
-#include "test_util.h"
+#include "framework/error.h"
+#include "framework/lab.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "grader_test_util.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,15 +1,15 @@
 // Function tests with any inputs: signatures of every type, `out` and
 // `inout` parameters and void functions, run through a generated probe
 // against the same functions computed here in C++.
-#include "probe.h"
+#include "autograder/probe.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "context.h"
-#include "error.h"
-#include "test_util.h"
+#include "framework/context.h"
+#include "framework/error.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

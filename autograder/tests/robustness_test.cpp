@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "error.h"
-#include "grader.h"
-#include "grader_test_util.h"
-#include "plan.h"
+#include "autograder/grader.h"
+#include "autograder/plan.h"
+#include "autograder/tests/grader_test_util.h"
+#include "framework/error.h"
 
 namespace texmap {
 namespace {

@@ -4,10 +4,10 @@
 // source reader (comments, macros, helpers) and the group scoring.
 #include <gtest/gtest.h>
 
-#include "functions.h"
-#include "glsl_calls.h"
-#include "glsl_source.h"
-#include "grader_test_util.h"
+#include "autograder/functions.h"
+#include "autograder/glsl_calls.h"
+#include "autograder/glsl_source.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

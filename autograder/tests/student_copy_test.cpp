@@ -11,9 +11,9 @@
 #include <regex>
 #include <set>
 
-#include "export.h"
-#include "glsl_source.h"
-#include "grader_test_util.h"
+#include "autograder/export.h"
+#include "autograder/glsl_source.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

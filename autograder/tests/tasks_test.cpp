@@ -1,11 +1,11 @@
 // The task index: every task of every lab has its stub function, handout
 // heading, plan entries, suite (where it has a function test) and known
 // mistakes, all under one id; and a missing part is reported.
-#include "tasks.h"
+#include "autograder/tasks.h"
 
 #include <gtest/gtest.h>
 
-#include "grader_test_util.h"
+#include "autograder/tests/grader_test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,6 +1,5 @@
 add_executable(bench_test bench_test.cpp ${PROJECT_SOURCE_DIR}/framework/tests/test_util.cpp)
 target_compile_options(bench_test PRIVATE ${TEXMAP_WARNINGS})
-target_include_directories(bench_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests)
 target_link_libraries(bench_test PRIVATE texmap_bench texmap_suites texmap_labs texmap_framework GTest::gtest GTest::gtest_main)
 target_compile_definitions(bench_test PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
 add_dependencies(bench_test texmap)

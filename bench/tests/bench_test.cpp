@@ -11,15 +11,15 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments.h"
-#include "methods.h"
-#include "metrics.h"
-#include "renderer.h"
-#include "report.h"
-#include "test_util.h"
-#include "truth.h"
-#include "view_measure.h"
-#include "view_readout.h"
+#include "bench/experiments.h"
+#include "bench/methods.h"
+#include "bench/metrics.h"
+#include "bench/report.h"
+#include "bench/truth.h"
+#include "bench/view_measure.h"
+#include "framework/renderer.h"
+#include "framework/tests/test_util.h"
+#include "framework/view_readout.h"
 
 namespace texmap::bench {
 namespace {

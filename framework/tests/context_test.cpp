@@ -1,12 +1,12 @@
-#include "context.h"
+#include "framework/context.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include "gl.h"
-#include "test_util.h"
-#include "window.h"
+#include "framework/gl.h"
+#include "framework/tests/test_util.h"
+#include "framework/window.h"
 
 namespace texmap {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format.h"
+#include "framework/format.h"
 
 namespace texmap {
 namespace {

@@ -1,8 +1,8 @@
-#include "framebuffer.h"
+#include "framework/framebuffer.h"
 
 #include <gtest/gtest.h>
 
-#include "test_util.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,12 +1,12 @@
-#include "image.h"
+#include "framework/image.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "procedural.h"
-#include "test_util.h"
+#include "framework/procedural.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

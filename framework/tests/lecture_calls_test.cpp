@@ -1,7 +1,7 @@
 // The lecture's GL calls, as recorded while a scene is set up and drawn:
 // the values are the scene's own, a change in the scene changes exactly the
 // call it should, and nothing is recorded unless asked.
-#include "lecture_calls.h"
+#include "framework/lecture_calls.h"
 
 #include <gtest/gtest.h>
 
@@ -11,11 +11,11 @@
 #include <regex>
 #include <sstream>
 
-#include "calls_panel.h"
-#include "context.h"
-#include "lab.h"
-#include "renderer.h"
-#include "test_util.h"
+#include "framework/calls_panel.h"
+#include "framework/context.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,10 +1,10 @@
-#include "mesh.h"
+#include "framework/mesh.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 namespace {

@@ -1,11 +1,11 @@
-#include "program.h"
+#include "framework/program.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <thread>
 
-#include "test_util.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

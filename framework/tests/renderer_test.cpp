@@ -1,6 +1,6 @@
 // The renderer makes only what a scene needs: textures it names, mip levels
 // only for a mipmapped filter, depth only for solid objects.
-#include "renderer.h"
+#include "framework/renderer.h"
 
 #include <gtest/gtest.h>
 #ifdef __linux__
@@ -10,9 +10,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "context.h"
-#include "lab.h"
-#include "test_util.h"
+#include "framework/context.h"
+#include "framework/lab.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,6 +1,6 @@
 // The lab runner in a real window: simulated key presses step through every
 // lecture step, and each screenshot equals the headless render of that step.
-#include "runner.h"
+#include "framework/runner.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -13,9 +13,9 @@
 #include <fstream>
 #include <thread>
 
-#include "lab.h"
-#include "renderer.h"
-#include "test_util.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

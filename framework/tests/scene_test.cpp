@@ -1,12 +1,12 @@
-#include "scene.h"
+#include "framework/scene.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "error.h"
-#include "scene_panel.h"
-#include "test_util.h"
+#include "framework/error.h"
+#include "framework/scene_panel.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

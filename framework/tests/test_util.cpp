@@ -1,4 +1,4 @@
-#include "test_util.h"
+#include "framework/tests/test_util.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mesh.h"
+#include "framework/mesh.h"
 
 namespace texmap::test {
 

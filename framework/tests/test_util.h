@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "context.h"
-#include "lab.h"
-#include "program.h"
+#include "framework/context.h"
+#include "framework/lab.h"
+#include "framework/program.h"
 
 namespace texmap::test {
 

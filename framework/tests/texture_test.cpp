@@ -1,12 +1,12 @@
-#include "texture.h"
+#include "framework/texture.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "framebuffer.h"
-#include "procedural.h"
-#include "test_util.h"
+#include "framework/framebuffer.h"
+#include "framework/procedural.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,13 +1,13 @@
 // A real GLFW window (under a private Xvfb when there is no display) must
 // show exactly what the headless renderer draws for the same scene.
-#include "window.h"
+#include "framework/window.h"
 
 #include <gtest/gtest.h>
 
-#include "framebuffer.h"
-#include "lab.h"
-#include "renderer.h"
-#include "test_util.h"
+#include "framework/framebuffer.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

@@ -1,7 +1,7 @@
 // Lab 1: filters and wrapping. Students write GL's texture sampling
 // themselves (wrap modes, nearest, linear, level of detail, trilinear) and
 // compare it with the hardware's, side by side and as a difference.
-#include "lab.h"
+#include "framework/lab.h"
 
 namespace texmap {
 namespace {

@@ -2,7 +2,7 @@
 // texture-coordinate table, then a texture matrix instead), then on a sphere:
 // the lecture's first try with x and y, proper latitude and longitude, and
 // the mip-level seam that per-fragment longitude brings with it.
-#include "lab.h"
+#include "framework/lab.h"
 
 namespace texmap {
 namespace {

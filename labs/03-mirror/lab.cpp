@@ -5,8 +5,8 @@
 // around the scene beside a GL cube map of the same images.
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "error.h"
-#include "lab.h"
+#include "framework/error.h"
+#include "framework/lab.h"
 
 namespace texmap {
 namespace {

@@ -7,9 +7,9 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <map>
 
-#include "error.h"
-#include "lab.h"
-#include "mesh.h"
+#include "framework/error.h"
+#include "framework/lab.h"
+#include "framework/mesh.h"
 
 namespace texmap {
 namespace {

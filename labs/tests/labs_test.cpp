@@ -9,10 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include "context.h"
-#include "lab.h"
-#include "renderer.h"
-#include "test_util.h"
+#include "framework/context.h"
+#include "framework/lab.h"
+#include "framework/renderer.h"
+#include "framework/tests/test_util.h"
 
 namespace texmap {
 namespace {

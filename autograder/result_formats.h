@@ -1,12 +1,12 @@
-// formats.h: a grade as text (the student's table and what to fix), JSON
+// result_formats.h: a grade as text (the student's table and what to fix), JSON
 // (our own schema, grader.h's toJson), JUnit XML (for CI) and Gradescope's
 // results.json (score, execution_time, output, tests with name, number,
 // score, max_score, status, output, visibility).
 #pragma once
 #include <string>
 
-#include "files.h"
-#include "grader.h"
+#include "autograder/grader.h"
+#include "framework/files.h"
 
 namespace texmap {
 

@@ -1,4 +1,4 @@
-#include "formats.h"
+#include "autograder/result_formats.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 
-#include "error.h"
+#include "framework/error.h"
 
 namespace texmap {
 
