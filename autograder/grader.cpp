@@ -191,6 +191,11 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
             std::string why =
                 timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds) : worker.stop();
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
+            // One cause for the whole lab, said once in words a student can use.
+            if (why.rfind("the renderer crashed", 0) == 0)
+                why +=
+                    " while compiling the lab's programs, before any test ran: a shader far too large once its "
+                    "macros are expanded, or a loop or array too large to compile, does this";
             for (; next < to; ++next)
                 out.tests.push_back(blank(lab, plan.tests[next], timedOut ? Verdict::Timeout : Verdict::Crash,
                                           why.empty() ? "the renderer stopped before any test ran" : why));

@@ -206,6 +206,30 @@ TEST_F(Hostile, AByteOrderMarkIsRemovedAndSaid) {
     EXPECT_NE(r.notes[0].find("byte-order mark"), std::string::npos) << r.notes[0];
 }
 
+TEST_F(Hostile, AMacroThatExpandsBeyondAnyCompilerIsOneVerdictForTheLab) {
+    test::TempDir sub;
+    test::plantLab(sub.path, "02-faces", true, [](std::string& t) {
+        t = "#define X0(a) a + a\n#define X1(a) X0(X0(a))\n#define X2(a) X1(X1(a))\n#define X3(a) X2(X2(a))\n"
+            "#define X4(a) X3(X3(a))\n#define X5(a) X4(X4(a))\nfloat blowUp(float v) { return X5(v); }\n" +
+            t;
+    });
+    test::plantLab(sub.path, "01-filters", true);
+    for (int atOnce : {1, 2}) {
+        GradeResult r = gradeLabs(sub.path, {"01-filters", "02-faces"}, atOnce);
+        std::set<std::string> verdicts, messages;
+        for (const auto& t : r.tests) {
+            if (t.lab == "01-filters") {
+                EXPECT_EQ(t.verdict, Verdict::Pass) << t.id;
+                continue;
+            }
+            verdicts.insert(verdictName(t.verdict)), messages.insert(t.output);
+            EXPECT_EQ(t.score, 0);
+        }
+        EXPECT_EQ(verdicts.size(), 1u) << "one cause, one verdict (" << atOnce << " at once)";
+        for (const std::string& m : messages) EXPECT_NE(m.find("macros"), std::string::npos) << m;
+    }
+}
+
 // --- 5. The class gradebook.
 
 std::vector<std::string> csvLines(const std::string& path) {
