@@ -14,6 +14,19 @@ if(TEXMAP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Compiles go through ccache where it is installed ([test] packages; -D
+# TEXMAP_CCACHE=OFF to skip it). Paths under this tree are hashed relative
+# to it, so a copy of the tree elsewhere (the student-copy test's build)
+# finds the objects this build made.
+option(TEXMAP_CCACHE "Compile through ccache where it is installed" ON)
+find_program(TEXMAP_CCACHE_PROGRAM ccache)
+if(TEXMAP_CCACHE AND TEXMAP_CCACHE_PROGRAM)
+  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+      ${TEXMAP_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(glm REQUIRED)

@@ -7,8 +7,14 @@ add_library(texmap_framework STATIC
 # so each says its layer (framework/tests/layers_test.cpp).
 target_include_directories(texmap_framework PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(texmap_framework PRIVATE ${TEXMAP_WARNINGS})
-target_compile_definitions(texmap_framework PUBLIC
-  TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLM_FORCE_SILENT_WARNINGS)
+target_compile_definitions(texmap_framework PUBLIC GLM_FORCE_SILENT_WARNINGS)
+# Absolute paths reach one file each (the source tree: lab.cpp's projectRoot),
+# so every other object is the same wherever the tree is: a copy of it
+# (the student-copy test) then finds them in ccache.
+set_source_files_properties(lab.cpp PROPERTIES COMPILE_DEFINITIONS TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tests read the source tree too.
+add_library(texmap_source_dir INTERFACE)
+target_compile_definitions(texmap_source_dir INTERFACE TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(texmap_framework PUBLIC glad glm::glm
   PRIVATE glfw PkgConfig::TOMLPP PkgConfig::IMGUI ${CMAKE_DL_LIBS} Threads::Threads)
 
@@ -20,9 +26,8 @@ target_compile_options(texmap_image_module PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(texmap_image_module PRIVATE PkgConfig::OIIO)
 target_include_directories(texmap_image_module PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(texmap_image_module PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(texmap_framework PRIVATE
-  TEXMAP_IMAGE_MODULE="$<TARGET_FILE:texmap_image_module>"
-  TEXMAP_IMAGE_MODULE_NAME="$<TARGET_FILE_NAME:texmap_image_module>")
+set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TEXMAP_IMAGE_MODULE=\"$<TARGET_FILE:texmap_image_module>\";TEXMAP_IMAGE_MODULE_NAME=\"$<TARGET_FILE_NAME:texmap_image_module>\"")
 add_dependencies(texmap_framework texmap_image_module)
 
 if(TEXMAP_HAVE_TESTS)

@@ -9,8 +9,14 @@ function(grader_test name labels)
   endif()
   add_executable(${name} ${name}.cpp grader_test_util.cpp)
   target_compile_options(${name} PRIVATE ${TEXMAP_WARNINGS})
-  target_link_libraries(${name} PRIVATE texmap_autograder texmap_suites texmap_labs GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE texmap_autograder texmap_suites texmap_labs texmap_source_dir GTest::gtest
+    GTest::gtest_main)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/tests/test_util.cpp)
+  # gtest_discover_tests passes PROPERTIES on through lists, where a list of
+  # labels falls apart (the first sticks, the next reads as a property's
+  # name): one label "slow+gl+robustness", which ctest -L NAME still finds,
+  # since -L matches labels as a regular expression.
+  string(REPLACE ";" "+" labels "${labels}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT ${timeout} COST ${cost} LABELS "${labels}")
 endfunction()
 

@@ -4,8 +4,13 @@
 function(texmap_test name labels)
   add_executable(${name} ${name}.cpp test_util.cpp)
   target_compile_options(${name} PRIVATE ${TEXMAP_WARNINGS})
-  target_link_libraries(${name} PRIVATE texmap_framework GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE texmap_framework texmap_source_dir GTest::gtest GTest::gtest_main)
   # Each case runs in its own process: a GL context per case, no shared state.
+  # gtest_discover_tests passes PROPERTIES on through lists, where a list of
+  # labels falls apart (the first sticks, the next reads as a property's
+  # name): one label "slow+gl+robustness", which ctest -L NAME still finds,
+  # since -L matches labels as a regular expression.
+  string(REPLACE ";" "+" labels "${labels}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS "${labels}" ${TEST_PROPERTIES})
 endfunction()
 
