@@ -452,17 +452,20 @@ TEST_F(Hostile, LabFoldersOneLevelDownAreFoundAndSaid) {
 
 // --- 2 and 3. Time: one budget per submission, limits by processor time.
 
-// Every pixel of lab 1 spins in wrapIndex, which everything calls: as slow
-// as a student's loop that never ends (llvmpipe ends loops after 65535 rounds).
+// 65535 rounds of 64 dependent sines: minutes per pixel on llvmpipe, as a
+// student's loop that never ends would be (llvmpipe ends loops after 65535 rounds).
+const char* kSpin =
+    "#define SIN4 a = sin(a + s); a = sin(a * 1.5); a = sin(a + 0.25); a = sin(a - s);\n"
+    "#define SIN16 SIN4 SIN4 SIN4 SIN4\n"
+    "float spin(float s) {\n    float a = s;\n"
+    "    for (int k = 0; k < 65535; ++k) {\n        SIN16 SIN16 SIN16 SIN16\n    }\n"
+    "    return a;\n}\n";
+
+// Every pixel of lab 1 spins in wrapIndex, which everything calls.
 void plantSlowEverywhere(const std::string& dir) {
     test::plantLab(dir, "01-filters", true, [](std::string& t) {
         size_t at = t.find("int wrapIndex(");
-        t.insert(at,
-                 "#define SIN4 a = sin(a + s); a = sin(a * 1.5); a = sin(a + 0.25); a = sin(a - s);\n"
-                 "#define SIN16 SIN4 SIN4 SIN4 SIN4\n"
-                 "float spin(float s) {\n    float a = s;\n"
-                 "    for (int k = 0; k < 65535; ++k) {\n        SIN16 SIN16 SIN16 SIN16\n    }\n"
-                 "    return a;\n}\n");
+        t.insert(at, kSpin);
         at = t.find('{', t.find("int wrapIndex(")) + 1;
         t.insert(at, "\n    i += int(spin(float(i)) * 1e-30);");
     });
@@ -518,12 +521,7 @@ TEST_F(Hostile, VerdictsAreTheSameWithOneOrTwoLabsAtOnceOnALoadedMachine) {
     // magnifies, through sampleBilinear), the rest correct.
     test::plantLab(sub.path, "01-filters", true, [](std::string& t) {
         size_t at = t.find("vec4 sampleBilinear(");
-        t.insert(at,
-                 "#define SIN4 a = sin(a + s); a = sin(a * 1.5); a = sin(a + 0.25); a = sin(a - s);\n"
-                 "#define SIN16 SIN4 SIN4 SIN4 SIN4\n"
-                 "float spin(float s) {\n    float a = s;\n"
-                 "    for (int k = 0; k < 65535; ++k) {\n        SIN16 SIN16 SIN16 SIN16\n    }\n"
-                 "    return a;\n}\n");
+        t.insert(at, kSpin);
         at = t.find("    ivec2 size = levelSize(t, level);\n    vec2 a = uv");
         t.insert(at, "    uv.x += spin(uv.y) * 1e-30;\n");
     });
