@@ -94,25 +94,6 @@ ProgramFiles Lab::programFiles(const std::string& dir) const {
     return files;
 }
 
-void setHungPictures(Program& program, const Scene& scene, const std::string& labName, int most) {
-    if (int(scene.pictures.size()) > most)
-        throw Error(where(scene.path, scene.pictures[size_t(most)].pos.line, scene.pictures[size_t(most)].pos.column) +
-                    labName + " hangs at most " + std::to_string(most) + " pictures");
-    for (size_t k = 0; k < scene.pictures.size(); ++k) {
-        const PictureDesc& p = scene.pictures[k];
-        std::string texture = "picture" + std::to_string(k);
-        if (p.texture != texture)
-            throw Error(where(scene.path, p.pos.line, p.pos.column) + "picture " + std::to_string(k + 1) +
-                        " shows texture '" + p.texture + "'; " + labName + " reads picture " + std::to_string(k + 1) +
-                        " through the sampler '" + texture + "', so its [[texture]] must have that name");
-        std::string at = "[" + std::to_string(k) + "]";
-        program.setIfActive(("pictureOrigin" + at).c_str(), p.origin);
-        program.setIfActive(("pictureAxisX" + at).c_str(), p.axisX);
-        program.setIfActive(("pictureAxisY" + at).c_str(), p.axisY);
-        program.setIfActive(("pictureSize" + at).c_str(), glm::vec2(p.width, p.height));
-    }
-}
-
 std::string Lab::borrowedPath(const std::string& dir, const std::string& borrowed) const {
     namespace fs = std::filesystem;
     // "labs/04-diamond/" and "." name the folder too: its parent is the lab root.

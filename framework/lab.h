@@ -102,12 +102,6 @@ struct Lab {
     bool samplesWithHardware(int step, const std::string& texture) const;
 };
 
-// For the labs that hang pictures (3 and 4): each [[picture]] k as the
-// uniforms pictureOrigin[k], pictureAxisX[k], pictureAxisY[k] and
-// pictureSize[k], read through the sampler "picturek". Throws Error naming
-// the scene's line for more than `most` pictures or a texture of another name.
-void setHungPictures(Program& program, const Scene& scene, const std::string& labName, int most);
-
 // Registration: `static const bool registered = registerLab(makeLab());`
 bool registerLab(Lab lab);
 const std::vector<Lab>& allLabs();

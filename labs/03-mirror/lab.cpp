@@ -7,11 +7,10 @@
 
 #include "framework/error.h"
 #include "framework/lab.h"
+#include "labs/03-mirror/pictures.h"
 
 namespace texmap {
 namespace {
-
-const int kMostPictures = 6;  // lab.frag's picture0 .. picture5
 
 // The eye and the light in the object's model space, and each picture as
 // hung; picture k's texture must be the one named "picturek", which is the
@@ -22,7 +21,7 @@ void setUniforms(Program& program, const DrawState& d) {
     program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
     glm::vec3 light = d.scene.light ? d.scene.light->position : glm::vec3(0);
     program.setIfActive("lightModel", glm::vec3(world2model * glm::vec4(light, 1)));
-    setHungPictures(program, d.scene, "lab 3", kMostPictures);
+    setHungPictures(program, d.scene, "lab 3");
     if (const TextureDesc* cube = d.scene.texture("cubeMap"); cube && cube->cube.empty())
         throw Error(where(d.scene.path, cube->pos.line, cube->pos.column) +
                     "texture 'cubeMap': lab 3 reads it as a samplerCube, so it must be a cube = [...] of six");

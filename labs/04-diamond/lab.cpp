@@ -10,11 +10,11 @@
 #include "framework/error.h"
 #include "framework/lab.h"
 #include "framework/mesh.h"
+#include "labs/03-mirror/pictures.h"
 
 namespace texmap {
 namespace {
 
-const int kMostPictures = 6;  // lab.frag's picture0 .. picture5
 const int kMostBounces = 8;
 
 // A faceted stone's planes dot(n, x) = h as (n, h), n outward: one per
@@ -46,7 +46,7 @@ void setUniforms(Program& program, const DrawState& d) {
     glm::vec3 eyeWorld(glm::inverse(d.world2eye)[3]);
     program.setIfActive("eyeModel", glm::vec3(world2model * glm::vec4(eyeWorld, 1)));
     program.setIfActive("pictureCount", int(std::min(d.scene.pictures.size(), size_t(kMostPictures))));
-    setHungPictures(program, d.scene, "lab 4", kMostPictures);
+    setHungPictures(program, d.scene, "lab 4");
     program.setIfActive("channelCount", 3);
     if (!isFaceted(d.object.mesh)) return;
     const auto& facets = facetsOf(d.object.mesh);
