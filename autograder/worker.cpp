@@ -215,9 +215,7 @@ class Worker {
                 std::string path = f.name;
                 for (auto it = cycle.rbegin(); it != cycle.rend(); ++it)
                     path += " -> " + graph.functions[*it].name, reported.insert(*it);
-                std::string where = f.where;
-                if (where.rfind(shaderDir_ + "/", 0) == 0) where = lab_.id + "/" + where.substr(shaderDir_.size() + 1);
-                out += "\n" + where + ": " + path +
+                out += "\n" + f.where + ": " + path +
                        ": GLSL has no recursion (no function may call itself, directly or "
                        "through others); write it as a loop";
             }

@@ -31,13 +31,6 @@ void makeClass(const std::string& dir) {
     test::plantLab(dir + "/cy", "01-filters", true, [](std::string& t) { t += "\nthis does not compile\n"; });
 }
 
-std::vector<std::string> lines(const std::string& path) {
-    std::vector<std::string> out;
-    std::ifstream in(path);
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-}
-
 TEST(Batch, WritesAGradebookAndRegradesOnlyWhatChanged) {
     test::PrivateRoot root("01-filters", kSmallPlan);
     test::TempDir subs, out;
@@ -46,7 +39,7 @@ TEST(Batch, WritesAGradebookAndRegradesOnlyWhatChanged) {
     o.submissions = subs.path, o.out = out.path, o.jobs = 2;
     BatchSummary first = gradeAll(o);
     EXPECT_EQ(first.graded, 3);
-    auto book = lines(out.path + "/gradebook.csv");
+    auto book = test::lines(out.path + "/gradebook.csv");
     ASSERT_EQ(book.size(), 4u);
     EXPECT_EQ(book[1].rfind("ada,2.00,2.00", 0), 0u) << book[1];
     EXPECT_EQ(book[3].rfind("cy,0.00,2.00", 0), 0u) << book[3];
@@ -61,7 +54,7 @@ TEST(Batch, WritesAGradebookAndRegradesOnlyWhatChanged) {
     BatchSummary third = gradeAll(o);
     EXPECT_EQ(third.graded, 2);
     EXPECT_EQ(third.reused, 2);
-    book = lines(out.path + "/gradebook.csv");
+    book = test::lines(out.path + "/gradebook.csv");
     ASSERT_EQ(book.size(), 5u);
     EXPECT_EQ(book[2].rfind("bob,2.00,2.00", 0), 0u) << book[2];
 }
@@ -94,7 +87,7 @@ TEST(Batch, AKilledBatchLeavesNoHalfWrittenResultAndResumes) {
     BatchSummary resumed = gradeAll(o);
     EXPECT_EQ(resumed.graded + resumed.reused, 6);
     EXPECT_GE(resumed.reused, finished);
-    EXPECT_EQ(lines(out.path + "/gradebook.csv").size(), 7u);
+    EXPECT_EQ(test::lines(out.path + "/gradebook.csv").size(), 7u);
 }
 
 // A resumed batch keeps only grades made by the grader as it is now: any

@@ -1,5 +1,7 @@
 #include "autograder/tests/grader_test_util.h"
 
+#include "framework/error.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,6 +60,19 @@ std::string readFile(const std::string& path) {
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+std::vector<std::string> lines(const std::string& path) {
+    std::vector<std::string> out;
+    std::ifstream in(path);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+const TestResult& byId(const GradeResult& r, const std::string& id) {
+    for (const auto& t : r.tests)
+        if (t.id == id) return t;
+    throw Error("no test " + id);
 }
 
 }  // namespace texmap::test

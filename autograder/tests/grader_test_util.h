@@ -2,6 +2,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "autograder/grader.h"
 #include "framework/tests/test_util.h"
@@ -26,5 +27,8 @@ int run(const std::string& command);
 // probeBackend in a child process, so this one never holds a GL context.
 bool backendWorksInChild(Backend backend);  // std::system, exit status
 std::string readFile(const std::string& path);
+std::vector<std::string> lines(const std::string& path);  // a file's lines
+// The result of test `id` ("image:plane"); throws Error when there is none.
+const TestResult& byId(const GradeResult& r, const std::string& id);
 
 }  // namespace texmap::test

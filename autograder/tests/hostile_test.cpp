@@ -52,12 +52,6 @@ class Hostile : public ::testing::Test {
     std::string tmp_, oldTmp_;
 };
 
-const TestResult& byId(const GradeResult& r, const std::string& id) {
-    for (const auto& t : r.tests)
-        if (t.id == id) return t;
-    throw Error("no test " + id);
-}
-
 // Replaces the body of `function` in `text` with `body`, and puts `before` above it.
 void rewrite(std::string& text, const std::string& signature, const std::string& before, const std::string& body) {
     size_t at = text.find(signature);
@@ -121,7 +115,7 @@ TEST_P(RuleBypass, ScoresZeroOnItsTaskAndNamesTheRule) {
         test::plantLab(sub.path, "04-diamond", true,
                        [&](std::string& text) { rewrite(text, kRefract, b.before, b.body); });
     GradeResult r = gradeLabs(sub.path, {b.lab});
-    const TestResult& task = byId(r, mirror ? "function:reflectEye" : "function:refractLecture");
+    const TestResult& task = test::byId(r, mirror ? "function:reflectEye" : "function:refractLecture");
     EXPECT_EQ(task.score, 0) << task.output;
     EXPECT_EQ(task.verdict, Verdict::Fail) << task.output;
     EXPECT_NE(task.output.find(mirror ? "the lecture's reflection" : "the lecture's refraction"), std::string::npos)
@@ -232,13 +226,6 @@ TEST_F(Hostile, AMacroThatExpandsBeyondAnyCompilerIsOneVerdictForTheLab) {
 
 // --- 5. The class gradebook.
 
-std::vector<std::string> csvLines(const std::string& path) {
-    std::vector<std::string> out;
-    std::ifstream in(path);
-    for (std::string l; std::getline(in, l);) out.push_back(l);
-    return out;
-}
-
 TEST_F(Hostile, EveryEntryOfTheClassFolderGetsARowOrAReason) {
     test::PrivateRoot root("02-faces", "lab = \"02-faces\"\n[[image]]\nscene = \"square\"\n");
     test::TempDir subs, out;
@@ -253,7 +240,7 @@ TEST_F(Hostile, EveryEntryOfTheClassFolderGetsARowOrAReason) {
     BatchOptions o;
     o.submissions = subs.path, o.out = out.path, o.quiet = true;
     gradeAll(o);
-    auto book = csvLines(out.path + "/gradebook.csv");
+    auto book = test::lines(out.path + "/gradebook.csv");
     ASSERT_EQ(book.size(), 5u) << "a header and ada, bob, carl, dora";
     EXPECT_NE(book[0].find(",refused,"), std::string::npos) << book[0];
     EXPECT_EQ(book[1].rfind("ada,1.00,1.00", 0), 0u) << book[1];
@@ -535,8 +522,8 @@ TEST_F(Hostile, VerdictsAreTheSameWithOneOrTwoLabsAtOnceOnALoadedMachine) {
     for (int atOnce : {1, 2}) {
         GradeResult r = gradeLabs(sub.path, {"01-filters"}, atOnce);
         for (const auto& t : r.tests) verdicts[atOnce].push_back(t.id + " " + verdictName(t.verdict));
-        EXPECT_EQ(byId(r, "image:closeup").verdict, Verdict::Timeout) << byId(r, "image:closeup").output;
-        EXPECT_EQ(byId(r, "image:far").verdict, Verdict::Pass) << byId(r, "image:far").output;
+        EXPECT_EQ(test::byId(r, "image:closeup").verdict, Verdict::Timeout) << test::byId(r, "image:closeup").output;
+        EXPECT_EQ(test::byId(r, "image:far").verdict, Verdict::Pass) << test::byId(r, "image:far").output;
     }
     EXPECT_EQ(verdicts[1], verdicts[2]);
 }

@@ -104,12 +104,6 @@ name = "levelOfDetail"
 time_limit = 3
 )";
 
-const TestResult& byId(const GradeResult& r, const std::string& id) {
-    for (const auto& t : r.tests)
-        if (t.id == id) return t;
-    throw Error("no test " + id);
-}
-
 TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     test::PrivateRoot root("01-filters", kThreeTests);
     test::TempDir sub;
@@ -135,11 +129,11 @@ TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     });
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
     ASSERT_EQ(r.tests.size(), 3u);
-    EXPECT_EQ(byId(r, "function:wrapIndex").verdict, Verdict::Pass);
-    const TestResult& loop = byId(r, "image:closeup");
+    EXPECT_EQ(test::byId(r, "function:wrapIndex").verdict, Verdict::Pass);
+    const TestResult& loop = test::byId(r, "image:closeup");
     EXPECT_EQ(loop.verdict, Verdict::Timeout) << loop.output;
     EXPECT_NE(loop.output.find("processor time"), std::string::npos) << loop.output;
-    EXPECT_EQ(byId(r, "function:levelOfDetail").verdict, Verdict::Pass);
+    EXPECT_EQ(test::byId(r, "function:levelOfDetail").verdict, Verdict::Pass);
     EXPECT_LT(r.seconds, 30) << "the timeout must cut the loop short";
 }
 
