@@ -11,53 +11,65 @@
 // Helper you may use (common.glsl): the constant PI.
 
 // TODO(L2.1) Handout section 2, "The lecture's square".
-// The colour of texture t at texCoords, which come from the lecture's table
-// (top edge t = 0). Filtering and wrapping are t's own sampler state, so any
-// texCoords is valid, also outside [0,1].
+// The colour of texture t at texCoords, filtered and wrapped by the
+// texture's own sampler state. texCoords come from the lecture's table:
+// t = 0 is the top edge of the square, where the image's top row belongs.
+// Any texCoords is valid, also outside [0,1]: there the texture's wrap mode
+// decides what is read.
 vec4 lookupFace(sampler2D t, vec2 texCoords) {
     // TODO(L2.1): replace this line.
     return TODO_COLOR;
 }
 
 // TODO(L2.2) Handout section 3, "A texture matrix".
-// The 3x3 matrix M for 2D texture coordinates in homogeneous form, applied
-// as (M * vec3(st, 1.0)).xy to the naive st = ((x+1)/2, (y+1)/2) of the
-// square, that shows the image upright: s stays, t becomes 1 - t. GLSL
-// matrices are built column by column. No degenerate case.
+// The texture matrix M, acting on 2D texture coordinates in homogeneous
+// form (s, t, 1), that puts the image upright at step 2. The lab applies it
+// to the square's naive coordinates st = ((x+1)/2, (y+1)/2), in which t
+// grows upwards, and keeps the first two components of the product. At
+// every point of the square those must be the (s, t) of the lecture's
+// table. Points outside the square go through the same map. GLSL matrices
+// are built column by column. No degenerate case.
 mat3 uprightTextureMatrix() {
     // TODO(L2.2): replace this line. The identity leaves the picture upside down.
     return mat3(1.0);
 }
 
 // TODO(L2.3) Handout section 4, "The lecture's first try".
-// The sphere's x and y taken directly as texture coordinates, each in -1..1
-// (the scenes use REPEAT, so every unit of coordinate is one copy of the
-// image). Return them unchanged: no scaling, no flip. No degenerate case.
+// Texture coordinates for the sphere by the lecture's first try: s is the
+// model-space x of pModel and t its y. They keep their own range, -1..1,
+// unscaled and unflipped: the scenes use REPEAT, so every unit of coordinate
+// is one more copy of the image. Points a little inside the sphere and
+// points on its axis follow the same rule. No degenerate case.
 vec2 sphereTexCoordsXY(vec3 pModel) {
     // TODO(L2.3): replace this line. (0,0) paints the sphere one flat colour.
     return vec2(0.0);
 }
 
 // TODO(L2.4) Handout section 5, "Latitude and longitude".
-// Longitude and latitude of the direction of pModel, in the convention of
-// the sphere mesh (framework/mesh.cpp), y up:
-//   u = atan(x, z) / (2 pi), wrapped into [0,1): 0 at +z, growing towards +x
-//   v = acos(y) / pi: 0 at the north pole (y = +1), 1 at the south pole
-// Normalize pModel first; clamp the acos argument to [-1,1] anyway.
-// Degenerate cases: at a pole (x = z = 0) atan is undefined: return u = 0.
-// pModel = 0 (the centre, never on the surface): return (0, 0.5).
+// Longitude and latitude of the direction of pModel as texture coordinates
+// (u, v), in the convention of the sphere mesh (framework/mesh.cpp), y up.
+// u is the longitude in turns, in [0,1): 0 at +z, growing towards +x (0.25
+// at +x, 0.5 at -z). v is the angle from the north pole in half turns: 0 at
+// y = +1, 0.5 on the equator, 1 at y = -1. Only the direction counts: a
+// point a little inside the sphere gets the (u, v) of the surface point
+// straight out from the centre. u stays below 1 everywhere, also a hair
+// either side of +z. On the y axis (the poles) every longitude meets:
+// return u = 0 there. Rounding may leave the direction's y a hair past 1 in
+// size: v must still come out 0 or 1 there, never NaN. pModel = 0 (the
+// centre, never on the surface) has no direction: return (0, 0.5).
 vec2 sphereTexCoordsLatLong(vec3 pModel) {
     // TODO(L2.4): replace this line. (0,0) paints the sphere one flat colour.
     return vec2(0.0);
 }
 
 // TODO(L2.5) Handout section 6, "The seam".
-// texture(t, uv) for uv from sphereTexCoordsLatLong, but without the line
-// at the seam: sample at uv with textureGrad, giving it derivatives of u
-// that do not jump. Of fract(u) (jumps at u = 0) and fract(u + 0.5) - 0.5
-// (the same point, jumps at u = 0.5 instead) use the derivatives of the one
-// whose fwidth is smaller; v's derivatives are dFdx(uv.y) and dFdy(uv.y).
-// Takes derivatives: call it in uniform control flow. No degenerate case.
+// The colour of texture t at uv, for uv from sphereTexCoordsLatLong,
+// filtered as if u did not wrap round. Away from the seam it is what
+// texture(t, uv) gives. Across the seam, where u jumps from 1 back to 0, the
+// picture has no line: the level of detail there is the one the pixels
+// beside the seam get. That holds at whatever slant the seam crosses the
+// pixel rows. Takes derivatives: call it in uniform control flow. No
+// degenerate case.
 vec4 sampleSeamless(sampler2D t, vec2 uv) {
     // TODO(L2.5): replace this line.
     return TODO_COLOR;

@@ -20,10 +20,10 @@ int floorMod(int i, int n) {
 }
 
 // L1.1 Handout section 3, "Wrapping".
-// The texel index GL reads for integer index i in a row of `size` texels,
-// under wrap `mode`. Must be right for negative i and for i >= size. For
-// CLAMP_TO_BORDER return -1 when i falls outside 0..size-1 (fetchTexel then
-// returns the border colour).
+// The texel index GL reads for index i in a row (or column) of `size`
+// texels under wrap `mode`, for any i: i inside the row, negative i,
+// i >= size and far i (10000 and more either side). Under CLAMP_TO_BORDER an
+// i outside 0..size-1 has no texel: return -1 (fetchTexel shows the border).
 int wrapIndex(int i, int size, int mode) {
     if (mode == REPEAT) return floorMod(i, size);
     if (mode == MIRRORED_REPEAT) {
@@ -41,7 +41,10 @@ ivec2 wrapTexel(ivec2 ij, ivec2 size, ivec2 wrap) {
 }
 
 // L1.2 Handout section 4, "Nearest".
-// GL_NEAREST on one mip level: the texel whose square contains uv.
+// GL_NEAREST on mip `level`: the one texel whose square contains uv, in that
+// level's own texel grid (a uv exactly on a texel edge belongs to the higher
+// index). Each axis is wrapped by its own mode, wrap.x for s and wrap.y for
+// t; this holds for uv far from 0 and for any texture size down to 1x1.
 vec4 sampleNearest(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     ivec2 size = levelSize(t, level);
     // floor, not int(): int() truncates towards zero and is wrong for uv < 0.
@@ -50,9 +53,12 @@ vec4 sampleNearest(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
 }
 
 // L1.3 Handout section 5, "Linear".
-// GL_LINEAR on one mip level: the weighted average of the four texels whose
-// centres surround uv. Texel centres sit at half-integers in texel space.
-// Wrap each of the four indices on its own.
+// GL_LINEAR on mip `level`: the four texels whose centres surround uv,
+// blended by linear interpolation along s and along t, in that level's own
+// texel grid. Texel centres sit at half-integers in texel space, and on a
+// centre that texel alone counts. Each of the four indices is wrapped on its
+// own, by its axis's mode; this holds for uv far from 0 and for any texture
+// size down to 1x1.
 vec4 sampleBilinear(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
     ivec2 size = levelSize(t, level);
     vec2 a = uv * vec2(size) - 0.5;  // the half-texel offset: centres at i + 0.5
@@ -67,11 +73,12 @@ vec4 sampleBilinear(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border) {
 }
 
 // L1.4 Handout section 6, "Level of detail".
-// lambda for a pixel whose uv changes by uvDx per pixel to the right and uvDy
-// per pixel up, on a texture whose level 0 is `size` texels: log2 of the
-// larger footprint length in texels, plus `bias`. When the footprint is zero
-// (or not a number) return -1000.0, GL's default minimum. An infinite
-// footprint gives lambda = +infinity (the last level), as log2 does.
+// lambda for a pixel whose uv changes by uvDx to the next pixel right and by
+// uvDy to the next one up, on a texture whose level 0 is `size` texels: the
+// mip level, fractional and unclamped, whose texels are as wide as the longer
+// of the two steps measured in level-0 texels, plus `bias`. A zero or
+// not-a-number footprint gives -1000.0 (GL's default minimum); an infinite
+// one gives +infinity.
 float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias) {
     vec2 dx = uvDx * vec2(size), dy = uvDy * vec2(size);
     float rho = max(length(dx), length(dy));
@@ -81,9 +88,11 @@ float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias) {
 }
 
 // L1.5 Handout section 7, "Trilinear".
-// GL_LINEAR_MIPMAP_LINEAR for a given lambda: bilinear on level floor(lambda)
-// and the next, blended by the fraction of lambda. lambda <= 0 reads level 0
-// only; past `lastLevel` use lastLevel alone.
+// GL_LINEAR_MIPMAP_LINEAR: the bilinear colours (L1.3) of the two mip levels
+// either side of lambda, blended linearly in lambda, so that a whole-number
+// lambda gives its own level alone. Only levels 0 to lastLevel may be read:
+// lambda <= 0 gives level 0 alone, lambda past `lastLevel` gives lastLevel
+// alone, and lastLevel may be 0.
 vec4 sampleTrilinear(sampler2D t, vec2 uv, float lambda, int lastLevel, ivec2 wrap, vec4 border) {
     float d = clamp(lambda, 0.0, float(lastLevel));
     int lower = int(floor(d));
