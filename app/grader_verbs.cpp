@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 
 #include "app/verbs.h"
 #include "autograder/batch.h"
 #include "autograder/compare.h"
+#include "autograder/course.h"
 #include "autograder/export.h"
 #include "autograder/goldens.h"
 #include "autograder/grader.h"
@@ -29,7 +31,7 @@ namespace texmap {
 namespace fs = std::filesystem;
 
 struct GradeArgs {
-    std::string shaders, format = "text", out, report;
+    std::string shaders, format = "text", out, report, hints, metadata;
     bool solution = false;
     GradeOptions options;
 };
@@ -39,6 +41,10 @@ static int grade(GradeArgs& a) {
                       : a.shaders.empty() ? projectRoot() + "/labs"
                                           : a.shaders;
     if (!a.report.empty()) a.options.reportDir = a.report;
+    // How much the hints give away: the course's word, or this run's.
+    a.options.hintLevel = a.hints.empty()    ? hintLevelFor(loadCourse(projectRoot()), a.metadata, std::time(nullptr))
+                          : a.hints == "fix" ? 2
+                                             : 1;
     GradeResult r = gradeSubmission(dir, a.options);
     if (!a.report.empty()) {
         writeHtmlReport(r, a.report);
@@ -87,33 +93,36 @@ static int mutants(const GradeOptions& options) {
     if (gradeAll(b).failed) throw Error("grading the mutants failed (see above)");
     auto result = [&](const std::string& student) {
         std::string dir = b.out + "/students/" + student;
-        return std::make_pair(gradeFromJson(nlohmann::json::parse(readTextFile(dir + "/result.json", 64 << 20))),
-                              readTextFile(dir + "/report.txt", 64 << 20));
+        return gradeFromJson(nlohmann::json::parse(readTextFile(dir + "/result.json", 64 << 20)));
     };
-    GradeResult solution = result("00-solution").first;
+    GradeResult solution = result("00-solution");
     bool solutionPasses = std::all_of(solution.tests.begin(), solution.tests.end(),
                                       [](const TestResult& t) { return t.verdict == Verdict::Pass; });
     std::printf("solution: %s (%.2f / %.2f)\n", solutionPasses ? "passes every test" : "FAILS", solution.score(),
                 solution.maxScore());
-    int caught = 0, total = 0, namedFirst = 0, accepted = 0, variants = 0;
+    int caught = 0, total = 0, namedFirst = 0, rightFirst = 0, accepted = 0, variants = 0;
     std::vector<std::string> unnamed;
     for (const TestPlan& plan : plans) {
         const Lab& lab = findLab(plan.lab);
         const auto& [mistakes, correct] = changes[lab.id];
         for (const SolutionChange& m : mistakes) {
-            auto [r, text] = result(lab.id + ".m-" + m.name);
+            GradeResult r = result(lab.id + ".m-" + m.name);
             std::vector<std::string> failed;
             for (const auto& t : r.tests)
                 if (t.verdict != Verdict::Pass) failed.push_back(t.id);
             total++;
             if (!failed.empty()) caught++;
-            // The report's first hint must be the one that names this mistake.
-            size_t fix = text.find("What to fix:");
-            size_t hint = text.find("hint", fix == std::string::npos ? 0 : fix);
-            size_t named = text.find("known mistake (" + m.name + ")", fix == std::string::npos ? 0 : fix);
-            bool firstNames = named != std::string::npos && named < hint;
-            namedFirst += firstNames;
-            if (!firstNames) unnamed.push_back(lab.id + "/" + m.name);
+            // The report's first entry must name this mistake, or at least be
+            // the test of the function it is in (whose level-1 hints are
+            // about that function's idea).
+            std::vector<const TestResult*> order = reportOrder(r);
+            const TestResult* head = order.empty() ? nullptr : order.front();
+            std::string own;
+            for (const TestSpec& t : plan.tests)
+                if (t.task == m.task && (own.empty() || t.kind == "function")) own = t.id();
+            bool names = head && head->named(m.name), right = head && (names || head->id == own);
+            namedFirst += names, rightFirst += right;
+            if (!right) unnamed.push_back(lab.id + "/" + m.name + (head ? " starts at " + head->id : ""));
             std::printf("  %-12s %-32s %s", lab.id.c_str(), m.name.c_str(),
                         failed.empty() ? "NOT CAUGHT\n" : "caught by");
             for (size_t i = 0; i < failed.size() && i < 4; ++i) std::printf(" %s", failed[i].c_str());
@@ -121,7 +130,7 @@ static int mutants(const GradeOptions& options) {
         }
         // The mirror image: every correct variant must keep every point.
         for (const SolutionChange& v : correct) {
-            GradeResult r = result(lab.id + ".v-" + v.name).first;
+            GradeResult r = result(lab.id + ".v-" + v.name);
             variants++;
             bool full = r.score() == r.maxScore();
             accepted += full;
@@ -135,10 +144,10 @@ static int mutants(const GradeOptions& options) {
     fs::remove_all(tmp);
     std::printf("mutation score: %d/%d known mistakes caught\n", caught, total);
     std::printf("correct variants: %d/%d keep full marks\n", accepted, variants);
-    std::printf("first hint names the mistake: %d/%d", namedFirst, total);
+    std::printf("the report starts at the mistake's own function: %d/%d", rightFirst, total);
     for (const std::string& u : unnamed) std::printf(" (not: %s)", u.c_str());
-    std::printf("\n");
-    return caught == total && accepted == variants && namedFirst == total && solutionPasses ? 0 : 1;
+    std::printf("\nand names the mistake there: %d/%d\n", namedFirst, total);
+    return caught == total && accepted == variants && rightFirst == total && solutionPasses ? 0 : 1;
 }
 
 struct CompareArgs {
@@ -222,6 +231,13 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
                      "Seconds the whole submission may take, by the clock; past them the tests not yet run are "
                      "timeouts and the results are still written (0: none)")
         ->check(CLI::Range(0.0, 86400.0));
+    grade
+        ->add_option("--hints", g->hints,
+                     "How much hints give away: concept (the idea) or fix (a known mistake's fix too); "
+                     "default: autograder/course.toml")
+        ->check(CLI::IsMember({"concept", "fix"}));
+    grade->add_option("--submission-metadata", g->metadata,
+                      "Gradescope's submission_metadata.json: its due date decides course.toml's fix_after_due");
     grade->get_option("--solution")->excludes("--shaders");
     verbs.add(grade, [g] { return texmap::grade(*g); });
 
@@ -235,6 +251,7 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
     all->add_option("--budget", b->grade.budgetSeconds, "Seconds each student's submission may take (0: none)")
         ->check(CLI::Range(0.0, 86400.0));
     verbs.add(all, [b] {
+        b->grade.hintLevel = loadCourse(projectRoot()).hintLevel;
         BatchSummary s = gradeAll(*b);
         std::printf("%d graded, %d unchanged and reused, %d failed, %.1f s; gradebook: %s/gradebook.csv\n", s.graded,
                     s.reused, s.failed, s.seconds, b->out.c_str());

@@ -212,7 +212,7 @@ GlslCallGraph readCallGraph(const std::string& preamble, const std::vector<Shade
 }
 
 std::vector<std::string> forbiddenCalls(const GlslCallGraph& graph, const std::string& from,
-                                        const std::set<std::string>& forbidden) {
+                                        const std::set<std::string>& forbidden, const std::set<std::string>& stopAt) {
     std::set<std::string> wanted;
     for (const std::string& f : forbidden) wanted.insert(kAliases.count(f) ? kAliases.at(f) : f);
     std::vector<std::string> out;
@@ -226,7 +226,7 @@ std::vector<std::string> forbiddenCalls(const GlslCallGraph& graph, const std::s
         for (const auto& [builtin, at] : f.builtins)
             if (wanted.count(builtin)) out.push_back(here + " calls " + builtin + "() at " + at);
         for (const std::string& callee : f.calls)
-            if (graph.functions.count(callee) && !path.count(callee))
+            if (graph.functions.count(callee) && !path.count(callee) && !stopAt.count(graph.functions.at(callee).name))
                 path[callee] = here + " -> " + graph.functions.at(callee).name, todo.push_back(callee);
     }
     return out;

@@ -38,8 +38,11 @@ void prepareCallGraphs();
 bool isTrackedBuiltin(const std::string& name);
 
 // Each way an overload of `from` reaches one of `forbidden`, shortest first
-// per function: "bounce -> helper calls reflect() (mirror.glsl:14)".
+// per function: "bounce -> helper calls reflect() (mirror.glsl:14)". The
+// functions named in `stopAt` are not followed (another task's function:
+// a call it makes is that task's to answer for).
 std::vector<std::string> forbiddenCalls(const GlslCallGraph& graph, const std::string& from,
-                                        const std::set<std::string>& forbidden);
+                                        const std::set<std::string>& forbidden,
+                                        const std::set<std::string>& stopAt = {});
 
 }  // namespace texmap

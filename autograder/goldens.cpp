@@ -5,12 +5,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "autograder/compare.h"
 #include "autograder/functions.h"
+#include "autograder/glsl_source.h"
 #include "autograder/graded.h"
+#include "autograder/isolate.h"
 #include "autograder/mistakes.h"
 #include "autograder/probe.h"
 #include "autograder/result_formats.h"
@@ -33,11 +36,15 @@ std::string sceneHash(const std::string& scenePath) {
     return hashFiles(files);
 }
 
+// Of the code only: a comment reworded (a contract) changes no image.
 std::string shaderHash(const Lab& lab, const std::string& shaderDir) {
     ProgramFiles p = lab.programFiles(shaderDir);
     std::vector<std::string> files = p.vertex;
     files.insert(files.end(), p.fragment.begin(), p.fragment.end());
-    return hashFiles(files);
+    std::string code;
+    for (const std::string& f : files)
+        code += fs::path(f).filename().string() + "\n" + stripComments(readTextFile(f)) + "\n";
+    return hashBytes(code);
 }
 
 std::string manifestPath(const std::string& lab) {
@@ -51,8 +58,11 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
     nlohmann::json all = nlohmann::json::object();
     fs::path dir = fs::temp_directory_path() / ("texmap-mistake-" + std::to_string(getpid()));
     for (const SolutionChange& m : loadMistakes(lab)) {
-        nlohmann::json sig = {
-            {"hint", m.text}, {"fails", nlohmann::json::array()}, {"functions", nlohmann::json::object()}};
+        // Its hints are not recorded: the grader reads them from the
+        // mistake's file, so rewording one needs no new signatures.
+        nlohmann::json sig = {{"fails", nlohmann::json::array()},
+                              {"functions", nlohmann::json::object()},
+                              {"groups", nlohmann::json::object()}};
         fs::remove_all(dir);
         writeMistake(lab, m, shaderDir(lab, true, ""), dir.string());
         ProgramCache programs(lab.programFiles(dir.string()));  // a mistake that does not compile is a bug here
@@ -75,12 +85,20 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
             const FunctionSuite* suite = findFunctionSuite(lab.id, t.name);
             if (!suite) throw Error(where(plan.path, t.line) + "no function suite '" + t.name + "'");
             std::vector<FunctionCase> cases = suite->cases();
-            Program probe = compileProbe(lab, *suite, dir.string());
+            // As the grader runs it: with the course's own versions of the
+            // other functions it calls, so a mistake shows in its own test.
+            std::vector<std::string> isolatedFrom;
+            Program probe = isolatedProbe(lab, plan, *suite, dir.string(), isolatedFrom);
             std::vector<Outputs> out = runProbe(*suite, probe, cases);
             FunctionCheck check = checkOutputs(*suite, cases, out, t.tolerance);
             if (!check.wrong) continue;
             sig["functions"][t.name] = recordWrongOutputs(out, check);
             sig["fails"].push_back(t.id());
+            // Every group it gets a case of wrong: what a handout may say it catches.
+            std::set<std::string> groups;
+            for (size_t i = 0; i < cases.size(); ++i)
+                if (check.caseWrong[i]) groups.insert(cases[i].group);
+            sig["groups"][t.name] = groups;
         }
         all[m.name] = sig;
     }

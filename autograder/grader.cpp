@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "autograder/glsl_calls.h"
+#include "autograder/root_cause.h"
 #include "autograder/submission.h"
 #include "framework/context.h"
 #include "framework/error.h"
@@ -108,7 +109,7 @@ std::string seconds(double s) {
 TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string& output) {
     TestResult r;
     r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
-    r.maxScore = s.points, r.verdict = v, r.output = output;
+    r.maxScore = s.points, r.verdict = v, r.summary = output;
     return r;
 }
 
@@ -253,27 +254,13 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
     }
 }
 
-// A test that fails while another function it uses fails its own test says
-// so, instead of its general hints: those are about another mistake.
-void pointAtFailingFunctions(const TestPlan& plan, std::vector<TestResult>& tests, size_t first) {
-    if (tests.size() - first != plan.tests.size()) return;  // not one result per entry
-    std::map<std::string, std::string> failing;             // task -> function
-    for (size_t j = 0; j < plan.tests.size(); ++j)
-        if (plan.tests[j].kind == "function" && tests[first + j].verdict == Verdict::Fail)
-            failing[plan.tests[j].task] = plan.tests[j].name;
-    for (size_t j = 0; j < plan.tests.size(); ++j) {
-        TestResult& t = tests[first + j];
-        if (t.verdict != Verdict::Fail || t.metrics.contains("mistake")) continue;
-        for (const std::string& task : plan.tests[j].uses) {
-            if (!failing.count(task) || task == plan.tests[j].task) continue;
-            for (const char* general : {"\n  hint: ", "\n    general hint: ", "\n  general hint: "})
-                for (size_t hint; (hint = t.output.find(general)) != std::string::npos;)
-                    t.output.erase(hint, t.output.find('\n', hint + 1) - hint);
-            t.output +=
-                "\n  hint: " + failing[task] + " (" + task + ") fails its own test: fix it first, this test uses it";
-            break;
-        }
-    }
+// Every piece of text a result holds, for the clean-ups all of them need.
+template <class F>
+void forEachText(TestResult& t, F f) {
+    f(t.summary);
+    for (std::string& d : t.details) f(d);
+    for (Hint& h : t.hints) f(h.text);
+    for (FailingGroup& g : t.groups) f(g.simplest), f(g.worst);
 }
 
 }  // namespace
@@ -319,25 +306,63 @@ double GradeResult::maxScore() const {
     return s;
 }
 
+bool TestResult::named(const std::string& mistake) const {
+    return std::find(mistakes.begin(), mistakes.end(), mistake) != mistakes.end();
+}
+
 nlohmann::json toJson(const TestResult& t) {
-    return {{"lab", t.lab},
-            {"id", t.id},
-            {"kind", t.kind},
-            {"name", t.name},
-            {"visibility", t.visibility},
-            {"score", t.score},
-            {"max_score", t.maxScore},
-            {"seconds", t.seconds},
-            {"verdict", verdictName(t.verdict)},
-            {"output", t.output},
-            {"metrics", t.metrics}};
+    nlohmann::json hints = nlohmann::json::array(), groups = nlohmann::json::array();
+    for (const Hint& h : t.hints) {
+        nlohmann::json j = {{"kind", h.kind}, {"level", h.level}, {"text", h.text}};
+        if (!h.mistake.empty()) j["mistake"] = h.mistake, j["task"] = h.task;
+        if (!h.group.empty()) j["group"] = h.group;
+        if (h.changesOutputs) j["changes_outputs"] = true;
+        hints.push_back(j);
+    }
+    for (const FailingGroup& g : t.groups)
+        groups.push_back({{"name", g.name},
+                          {"wrong", g.wrong},
+                          {"cases", g.total},
+                          {"stiff", g.stiff},
+                          {"earned", g.earned},
+                          {"worth", g.worth},
+                          {"simplest", g.simplest},
+                          {"worst", g.worst}});
+    nlohmann::json j = {{"lab", t.lab},
+                        {"id", t.id},
+                        {"kind", t.kind},
+                        {"name", t.name},
+                        {"visibility", t.visibility},
+                        {"score", t.score},
+                        {"max_score", t.maxScore},
+                        {"seconds", t.seconds},
+                        {"verdict", verdictName(t.verdict)},
+                        {"summary", t.summary},
+                        {"details", t.details},
+                        {"failing_groups", groups},
+                        {"hints", hints},
+                        {"mistakes", t.mistakes},
+                        {"metrics", t.metrics}};
+    if (!t.rootTask.empty()) j["root"] = {{"task", t.rootTask}, {"function", t.rootFunction}};
+    if (!t.isolatedFrom.empty()) j["isolated_from"] = t.isolatedFrom;
+    return j;
 }
 
 TestResult testFromJson(const nlohmann::json& j) {
     TestResult t;
     t.lab = j.at("lab"), t.id = j.at("id"), t.kind = j.at("kind"), t.name = j.at("name");
     t.visibility = j.at("visibility"), t.score = j.at("score"), t.maxScore = j.at("max_score");
-    t.seconds = j.at("seconds"), t.verdict = parseVerdict(j.at("verdict")), t.output = j.at("output");
+    t.seconds = j.at("seconds"), t.verdict = parseVerdict(j.at("verdict")), t.summary = j.at("summary");
+    t.details = j.value("details", std::vector<std::string>{});
+    for (const auto& h : j.value("hints", nlohmann::json::array()))
+        t.hints.push_back({h.at("kind"), h.at("level"), h.at("text"), h.value("mistake", ""), h.value("task", ""),
+                           h.value("group", ""), h.value("changes_outputs", false)});
+    for (const auto& g : j.value("failing_groups", nlohmann::json::array()))
+        t.groups.push_back({g.at("name"), g.at("wrong"), g.at("cases"), g.at("stiff"), g.at("earned"), g.at("worth"),
+                            g.at("simplest"), g.at("worst")});
+    t.mistakes = j.value("mistakes", std::vector<std::string>{});
+    if (j.contains("root")) t.rootTask = j["root"].at("task"), t.rootFunction = j["root"].at("function");
+    t.isolatedFrom = j.value("isolated_from", std::vector<std::string>{});
     t.metrics = j.value("metrics", nlohmann::json::object());
     return t;
 }
@@ -345,20 +370,17 @@ TestResult testFromJson(const nlohmann::json& j) {
 nlohmann::json toJson(const GradeResult& r) {
     nlohmann::json tests = nlohmann::json::array();
     for (const auto& t : r.tests) tests.push_back(toJson(t));
-    return {{"submission", r.submission},
-            {"hash", r.hash},
-            {"renderer", r.renderer},
-            {"score", r.score()},
-            {"max_score", r.maxScore()},
-            {"seconds", r.seconds},
-            {"ignored", r.ignored},
-            {"notes", r.notes},
-            {"tests", tests}};
+    return {{"submission", r.submission}, {"hash", r.hash},
+            {"hint_level", r.hintLevel},  {"renderer", r.renderer},
+            {"score", r.score()},         {"max_score", r.maxScore()},
+            {"seconds", r.seconds},       {"ignored", r.ignored},
+            {"notes", r.notes},           {"tests", tests}};
 }
 
 GradeResult gradeFromJson(const nlohmann::json& j) {
     GradeResult r;
     r.submission = j.at("submission"), r.hash = j.at("hash"), r.renderer = j.value("renderer", "");
+    r.hintLevel = j.value("hint_level", 1);
     r.seconds = j.at("seconds"), r.ignored = j.at("ignored").get<std::vector<std::string>>();
     r.notes = j.at("notes").get<std::vector<std::string>>();
     for (const auto& t : j.at("tests")) r.tests.push_back(testFromJson(t));
@@ -400,7 +422,15 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
     if (timed.budgetSeconds > 0) timed.deadline = secondsNow() + timed.budgetSeconds;
     Submission sub = collectSubmission(dir, labs, std::filesystem::temp_directory_path().string());
     GradeResult result;
-    result.submission = dir, result.hash = sub.hash, result.ignored = sub.ignored, result.notes = sub.notes;
+    result.submission = dir, result.hash = sub.hash, result.notes = sub.notes;
+    // A file of a lab left out (grade --lab) is that lab's to grade, not ignored.
+    for (const std::string& f : sub.ignored) {
+        bool otherLab = false;
+        for (const TestPlan& plan : plans)
+            for (const std::string& file : findLab(plan.lab).studentFiles)
+                otherLab |= f == plan.lab + "/" + file || f == "labs/" + plan.lab + "/" + file;
+        if (!otherLab) result.ignored.push_back(f);
+    }
     try {
         // Labs whose files are all there get workers. Side by side, each lab
         // is split into runs of one kind of test (the image tests compile
@@ -465,13 +495,16 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
                            std::move(early[shard]), compileErrorAt);
                 startAhead(shard + 1 + atOnce);
             }
-            pointAtFailingFunctions(*chosen[i], result.tests, first);
+            std::vector<TestResult> lab(result.tests.begin() + long(first), result.tests.end());
+            explainFailures(*chosen[i], lab, studentCalls(labs[i]->functionFiles(sub.staging + "/" + labs[i]->id)));
+            std::copy(lab.begin(), lab.end(), result.tests.begin() + long(first));
             // Messages name the student's file as it is in the submission, not
             // the private copy, and the lab's own files from the repository's top.
             for (size_t t = first; t < result.tests.size(); ++t)
-                for (const std::string& prefix : {sub.staging + "/", projectRoot() + "/"})
-                    for (size_t at; (at = result.tests[t].output.find(prefix)) != std::string::npos;)
-                        result.tests[t].output.erase(at, prefix.size());
+                forEachText(result.tests[t], [&](std::string& text) {
+                    for (const std::string& prefix : {sub.staging + "/", projectRoot() + "/"})
+                        for (size_t at; (at = text.find(prefix)) != std::string::npos;) text.erase(at, prefix.size());
+                });
         }
     } catch (...) {
         removeStaging(sub);
@@ -483,7 +516,8 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
     result.submission = printable(result.submission, true);
     for (std::string& name : result.ignored) name = printable(name, true);
     for (std::string& note : result.notes) note = printable(note, true);
-    for (TestResult& t : result.tests) t.output = printable(t.output);
+    for (TestResult& t : result.tests) forEachText(t, [](std::string& text) { text = printable(text); });
+    result.hintLevel = options.hintLevel;
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
 }

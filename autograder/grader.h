@@ -43,12 +43,55 @@ static_assert(verdictsInOrder(), "kVerdicts must list the verdicts in the enum's
 const char* verdictName(Verdict v);
 Verdict parseVerdict(const std::string& name);  // throws Error for a name not in kVerdicts
 
+// A hint and how much it gives away: level 1 says what the outputs show and
+// the idea involved; level 2 (a known mistake's fix) says what to change,
+// and is shown only where the course turns it on (course.h).
+struct Hint {
+    std::string kind;  // "mistake", "placeholder", "group", "test", "depends"
+    int level = 1;
+    std::string text;
+    std::string mistake, task;  // a known mistake's name and task, for kind "mistake"
+    std::string group;          // for kind "group": the case group it is about
+    // A known mistake that changes its own function's outputs (it has a
+    // recorded signature there): named on an image only if that test saw them.
+    bool changesOutputs = false;
+};
+inline Hint levelOneHint(const std::string& kind, const std::string& text, const std::string& group = "") {
+    Hint h;
+    h.kind = kind, h.text = text, h.group = group;
+    return h;
+}
+
+// A case group of a function test with wrong cases: its cases and points,
+// and its simplest and worst wrong case as the student reads them.
+struct FailingGroup {
+    std::string name;
+    long wrong = 0, total = 0;
+    bool stiff = false;
+    double earned = 0, worth = 0;  // points
+    std::string simplest, worst;   // worst is empty when it is the simplest
+};
+
+// One test's result, as structure: the formats (result_formats.h) turn it
+// into text, JSON, JUnit, Gradescope's results and the HTML report, each at
+// the hint level the course allows. Nothing after the worker edits text.
 struct TestResult {
     std::string lab, id, kind, name, visibility = "visible";
     double score = 0, maxScore = 0, seconds = 0;
     Verdict verdict = Verdict::Fail;
-    std::string output;  // what the student reads: the metric against its bound, and a hint
+    std::string summary;                // one line: the metric against its bound, or why it did not run
+    std::vector<std::string> details;   // further lines: the worst pixel, the cases that were NaN
+    std::vector<FailingGroup> groups;   // function tests: each group with wrong cases
+    std::vector<Hint> hints;            // most specific first
+    std::vector<std::string> mistakes;  // known mistakes named (their hints are in `hints`), best first
+    // The student function to fix first, when another function this test
+    // uses fails its own test: its task and name (the deepest such).
+    std::string rootTask, rootFunction;
+    // Student functions this function test ran with the course's own
+    // versions of, so that only its own function's work counts.
+    std::vector<std::string> isolatedFrom;
     nlohmann::json metrics = nlohmann::json::object();
+    bool named(const std::string& mistake) const;
 };
 
 struct GradeOptions {
@@ -59,6 +102,10 @@ struct GradeOptions {
     // test): a change to one function is graded on what it can affect.
     std::vector<std::string> tasks;
     bool matchMistakes = true;
+    // Where the solutions are: each function test runs with the course's own
+    // versions of the other student functions it calls (isolate.h).
+    bool isolateFunctions = true;
+    int hintLevel = 1;  // the most a report shows: 1 the idea, 2 also a known mistake's fix (course.h)
     double memoryLimitMiB = 4096;
     double setupSeconds = 30;  // context creation and compiling, per worker
     float lodShift = 0;        // added to every texture's LOD bias in image tests (graded.h)
@@ -81,6 +128,7 @@ struct GradeOptions {
 
 struct GradeResult {
     std::string submission, hash, renderer;
+    int hintLevel = 1;  // as GradeOptions::hintLevel: what the formats show
     std::vector<TestResult> tests;
     std::vector<std::string> ignored, notes;
     double seconds = 0;

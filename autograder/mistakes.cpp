@@ -23,22 +23,26 @@ static std::vector<std::string> changeFiles(const Lab& lab, const std::string& k
     return files;
 }
 
-static std::vector<std::string> mistakeFiles(const Lab& lab) {
-    return changeFiles(lab, "mistakes");
-}
-
 // Known mistakes (kind "mistakes", with a hint) and correct variants (kind
 // "variants", with a note saying why they are right) share one format.
+static std::string trimmed(std::string s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    return s;
+}
+
 static std::vector<SolutionChange> loadChangeLists(const Lab& lab, const std::string& kind, const char* textKey) {
     const std::string what = kind == "mistakes" ? "a known mistake" : "a variant";
     std::vector<SolutionChange> out;
     for (const std::string& path : changeFiles(lab, kind)) {
         const toml::table root = parseToml(readTextFile(path), path);
         TomlReader t(root, path, "");
-        SolutionChange m{fs::path(path).stem().string(), path, t.string(textKey, ""), t.string("task", ""), {}};
+        SolutionChange m{fs::path(path).stem().string(), path, trimmed(t.string(textKey, "")), "",
+                         t.string("task", ""),           {}};
+        if (kind == "mistakes") m.concept = trimmed(t.string("concept", ""));
         if (!isTaskId(m.task)) throw Error(where(path) + what + " needs task = \"L1.3\" (the task it belongs to)");
-        while (!m.text.empty() && std::isspace(static_cast<unsigned char>(m.text.back()))) m.text.pop_back();
         if (m.text.empty()) throw Error(where(path) + what + " needs a " + textKey);
+        if (kind == "mistakes" && m.concept.empty())
+            throw Error(where(path) + what + " needs a concept: its level-1 hint, what the outputs show and the idea");
         const std::vector<const toml::table*> changes = t.tables("change");
         if (changes.empty()) throw Error(where(path) + what + " needs at least one [[change]]");
         for (const toml::table* c : changes) {
@@ -59,7 +63,7 @@ static std::vector<SolutionChange> loadChangeLists(const Lab& lab, const std::st
 }
 
 std::vector<SolutionChange> loadMistakes(const Lab& lab) {
-    return loadChangeLists(lab, "mistakes", "hint");
+    return loadChangeLists(lab, "mistakes", "fix");
 }
 std::vector<SolutionChange> loadVariants(const Lab& lab) {
     return loadChangeLists(lab, "variants", "note");
@@ -85,8 +89,15 @@ void writeMistake(const Lab& lab, const SolutionChange& m, const std::string& so
     }
 }
 
+// Of what makes the signatures: the names, tasks and changes. A hint
+// reworded needs no new signatures (the grader reads hints from the files).
 std::string mistakesHash(const Lab& lab) {
-    return hashFiles(mistakeFiles(lab));
+    std::string all;
+    for (const SolutionChange& m : loadMistakes(lab)) {
+        all += m.name + '\0' + m.task + '\0';
+        for (const Edit& e : m.edits) all += e.file + '\0' + e.find + '\0' + e.replace + '\0';
+    }
+    return hashBytes(all);
 }
 
 std::string signaturesPath(const std::string& lab) {

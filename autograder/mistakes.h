@@ -1,9 +1,10 @@
 // mistakes.h: known mistakes. autograder/mistakes/<lab>/<name>.toml is the
 // lab's solution with one mistake students really make, written as the
-// change itself, and a hint a student can act on:
+// change itself, and its hint in two levels:
 //
 //   task = "L1.3"
-//   hint = """Texel centres sit at i + 0.5: ..."""
+//   concept = """What the outputs show and the idea (level 1): never the fixed line."""
+//   fix = """What to change (level 2), shown only where the course allows it."""
 //   [[change]]
 //   file = "filters.glsl"
 //   find = '''...the solution's lines...'''      (must occur exactly once)
@@ -29,11 +30,11 @@ struct Edit {
     int line = 0;  // of the [[change]] in the .toml
 };
 
-// The lab's solution with edits: a known mistake, whose `text` is the hint
-// a student gets, or a correct variant, whose `text` is the note saying why
-// it is right.
+// The lab's solution with edits: a known mistake, whose `text` is its
+// level-2 hint (the fix) and `concept` its level-1 hint, or a correct
+// variant, whose `text` is the note saying why it is right.
 struct SolutionChange {
-    std::string name, path, text;
+    std::string name, path, text, concept;
     std::string task;  // the task whose function it changes, "L1.3"
     std::vector<Edit> edits;
 };

@@ -103,6 +103,9 @@ TestPlan loadPlan(const std::string& path) {
         rule.why = r.string("why", "");
         rule.functions = r.strings("functions");
         rule.forbid = r.strings("forbid");
+        rule.scope = r.string("scope", "task");
+        if (rule.scope != "task" && rule.scope != "lab")
+            r.fail(*r.node("scope"), "scope must be \"task\" (the rule costs its task's own tests) or \"lab\"");
         if (rule.functions.empty() || rule.forbid.empty()) r.failHere("a rule needs functions and forbid");
         for (const std::string& f : rule.forbid)
             if (!isTrackedBuiltin(f))

@@ -27,6 +27,10 @@ struct CaseGroup {
 // and everything they call must not call any of `forbid`.
 struct LabRule {
     std::string name, why;
+    // Which tests a break costs: "task", the tests of the task whose function
+    // breaks it (its function test, and image tests of its step); "lab",
+    // every test that uses that function.
+    std::string scope = "task";
     std::vector<std::string> functions, forbid;
     int line = 0;
 };

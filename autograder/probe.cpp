@@ -152,10 +152,14 @@ std::string probeSource(const FunctionSuite& suite) {
 
 Program compileProbe(const Lab& lab, const FunctionSuite& suite, const std::string& shaderDir,
                      const std::vector<ShaderFile>& extra) {
+    return compileProbe(suite, lab.functionFiles(shaderDir), extra);
+}
+
+Program compileProbe(const FunctionSuite& suite, std::vector<ShaderFile> fragment,
+                     const std::vector<ShaderFile>& extra) {
     std::vector<ShaderFile> vertex = {{"the grader's probe.vert",
                                        "in vec3 position;\n"
                                        "void main() { gl_Position = vec4(position, 1.0); }\n"}};
-    std::vector<ShaderFile> fragment = lab.functionFiles(shaderDir);
     if (!suite.adapter.empty()) fragment.push_back({"the grader's adapter for " + suite.name(), suite.adapter});
     fragment.insert(fragment.end(), extra.begin(), extra.end());
     fragment.push_back({"the grader's probe for " + suite.name(), probeSource(suite)});

@@ -20,6 +20,10 @@ std::string probeSource(const FunctionSuite& suite);
 // after them (a test's own function under the same signature).
 Program compileProbe(const Lab& lab, const FunctionSuite& suite, const std::string& shaderDir,
                      const std::vector<ShaderFile>& extra = {});
+// The probe with these function files (the lab's, with the student's, in
+// order) instead of those read from a folder: an isolated function (isolate.h).
+Program compileProbe(const FunctionSuite& suite, std::vector<ShaderFile> functions,
+                     const std::vector<ShaderFile>& extra = {});
 // Draws one pixel per case and returns each case's outputs.
 std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases);
 

@@ -66,7 +66,7 @@ pre { white-space: pre-wrap; background: #f3f3f3; padding: .6em; }
                         "</figcaption></figure>";
             html += "</div>\n";
         }
-        html += "<pre>" + escape(t.output) + "</pre></div>\n";
+        html += "<pre>" + escape(testText(t, r.hintLevel)) + "</pre></div>\n";
     }
     // The tests open this page in a real browser and read how many images loaded.
     html += R"(<script>

@@ -45,6 +45,47 @@ std::string xmlEscape(const std::string& s) {
 
 }  // namespace
 
+std::string testText(const TestResult& t, int level) {
+    std::string out = t.summary;
+    for (const std::string& d : t.details) out += "\n  " + d;
+    if (!t.rootTask.empty())
+        out += "\n  " + t.rootFunction + " (" + t.rootTask + ") fails its own test" +
+               (t.kind == "function" ? ": this function calls it, so fix that first and grade again"
+                                     : ": this scene uses it, so fix that first and grade again");
+    if (!t.isolatedFrom.empty()) {
+        std::string names;
+        for (const std::string& f : t.isolatedFrom) names += (names.empty() ? "" : ", ") + f;
+        out += "\n  graded with the course's own " + names + ", so only this function's work counts here";
+    }
+    for (const Hint& h : t.hints) {
+        if (h.kind != "mistake" || h.level > level) continue;
+        out += h.level == 1 ? "\n  this looks like a known mistake (" + h.mistake + "): " + h.text
+                            : "\n    the fix: " + h.text;
+    }
+    for (const FailingGroup& g : t.groups) {
+        out += "\n  " + g.name + ": " + std::to_string(g.wrong) + " of " + std::to_string(g.total) + " cases wrong" +
+               (g.stiff ? " (all or nothing)" : "") + ", " + fixed(g.earned) + " of " + fixed(g.worth) + " points";
+        out += "\n    simplest: " + g.simplest;
+        if (!g.worst.empty()) out += "\n    worst:    " + g.worst;
+        for (const Hint& h : t.hints)
+            if (h.kind == "group" && h.group == g.name && h.level <= level) out += "\n    hint: " + h.text;
+    }
+    for (const Hint& h : t.hints)
+        if ((h.kind == "test" || h.kind == "placeholder") && h.level <= level) out += "\n  hint: " + h.text;
+    return out;
+}
+
+std::vector<const TestResult*> reportOrder(const GradeResult& r) {
+    std::vector<const TestResult*> order;
+    for (const auto& t : r.tests)
+        if (t.verdict != Verdict::Pass && t.verdict != Verdict::Fail) order.push_back(&t);
+    for (const auto& t : r.tests)
+        if (t.verdict == Verdict::Fail && t.kind == "function" && t.rootTask.empty()) order.push_back(&t);
+    for (const auto& t : r.tests)
+        if (t.verdict == Verdict::Fail && t.kind != "function" && t.rootTask.empty()) order.push_back(&t);
+    return order;
+}
+
 std::string formatText(const GradeResult& r, bool color) {
     auto paint = [&](const std::string& s, const char* code) {
         return color ? std::string("\033[") + code + "m" + s + "\033[0m" : s;
@@ -65,17 +106,18 @@ std::string formatText(const GradeResult& r, bool color) {
     for (const auto& [lab, s] : perLab) out += lab + ": " + fixed(s.first) + " / " + fixed(s.second) + "\n";
     out +=
         paint("total: " + fixed(r.score()) + " / " + fixed(r.maxScore()), "1") + "  (" + fixed(r.seconds, 1) + " s)\n";
-    // The most specific first: tests that name a known mistake, then the rest.
-    std::vector<const TestResult*> order;
-    for (const auto& t : r.tests)
-        if (t.verdict != Verdict::Pass && t.metrics.contains("mistake")) order.push_back(&t);
-    for (const auto& t : r.tests)
-        if (t.verdict != Verdict::Pass && !t.metrics.contains("mistake")) order.push_back(&t);
     bool first = true;
-    for (const TestResult* p : order) {
-        const TestResult& t = *p;
+    for (const TestResult* t : reportOrder(r)) {
         if (first) out += "\nWhat to fix:\n", first = false;
-        out += "\n" + paint(t.lab + " " + t.id + " [" + verdictName(t.verdict) + "]", "1") + "\n  " + t.output + "\n";
+        out += "\n" + paint(t->lab + " " + t->id + " [" + verdictName(t->verdict) + "]", "1") + "\n  " +
+               testText(*t, r.hintLevel) + "\n";
+        std::string explained;
+        for (const auto& u : r.tests)
+            if (u.verdict == Verdict::Fail && u.lab == t->lab && !u.rootTask.empty() && t->kind == "function" &&
+                "function:" + u.rootFunction == t->id)
+                explained += (explained.empty() ? "" : ", ") + u.id;
+        if (!explained.empty())
+            out += "  these tests use " + t->name + " and fail too; grade again once it passes: " + explained + "\n";
     }
     for (const auto& n : r.notes) out += "\nnote: " + n + "\n";
     if (!r.ignored.empty()) {
@@ -101,9 +143,10 @@ std::string formatJUnit(const GradeResult& r) {
         out += "  <testcase classname=\"" + xmlEscape(t.lab) + "\" name=\"" + xmlEscape(t.id) + "\" time=\"" +
                fixed(t.seconds, 3) + "\">";
         if (t.verdict == Verdict::Fail)
-            out += "<failure message=\"" + xmlEscape(t.id) + "\">" + xmlEscape(t.output) + "</failure>";
+            out += "<failure message=\"" + xmlEscape(t.id) + "\">" + xmlEscape(testText(t, r.hintLevel)) + "</failure>";
         else if (t.verdict != Verdict::Pass)
-            out += "<error type=\"" + std::string(verdictName(t.verdict)) + "\">" + xmlEscape(t.output) + "</error>";
+            out += "<error type=\"" + std::string(verdictName(t.verdict)) + "\">" +
+                   xmlEscape(testText(t, r.hintLevel)) + "</error>";
         out += "</testcase>\n";
     }
     return out + "</testsuite>\n";
@@ -121,7 +164,7 @@ nlohmann::json formatGradescope(const GradeResult& r) {
                          {"score", t.score},
                          {"max_score", t.maxScore},
                          {"status", t.verdict == Verdict::Pass ? "passed" : "failed"},
-                         {"output", std::string(verdictName(t.verdict)) + ": " + t.output},
+                         {"output", std::string(verdictName(t.verdict)) + ": " + testText(t, r.hintLevel)},
                          {"output_format", "text"},
                          {"tags", {t.lab, t.kind}},
                          {"visibility", t.visibility}});
@@ -138,7 +181,19 @@ std::string formatResult(const GradeResult& r, const std::string& format) {
     if (format == "text") return formatText(r, false);
     // Every message is printable UTF-8 already (grader.cpp); replace is the backstop.
     const auto replace = nlohmann::json::error_handler_t::replace;
-    if (format == "json") return toJson(r).dump(2, ' ', false, replace) + "\n";
+    if (format == "json") {
+        // Each test's text as the formats show it, and no hint above the
+        // course's level: this file may reach the student.
+        nlohmann::json j = toJson(r);
+        for (size_t i = 0; i < r.tests.size(); ++i) {
+            nlohmann::json shown = nlohmann::json::array();
+            for (const auto& h : j["tests"][i]["hints"])
+                if (h.value("level", 1) <= r.hintLevel) shown.push_back(h);
+            j["tests"][i]["hints"] = shown;
+            j["tests"][i]["text"] = testText(r.tests[i], r.hintLevel);
+        }
+        return j.dump(2, ' ', false, replace) + "\n";
+    }
     if (format == "junit") return formatJUnit(r);
     if (format == "gradescope") return formatGradescope(r).dump(2, ' ', false, replace) + "\n";
     throw Error("unknown format '" + format + "' (text, json, junit, gradescope)");

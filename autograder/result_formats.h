@@ -10,6 +10,13 @@
 
 namespace texmap {
 
+// "What to fix", in order: what kept tests from running at all (a compile
+// error, a timeout), then each failing function test no other failing
+// function explains (the tests it explains are listed under it), then the
+// image tests no function explains. A test a root explains is not in it.
+std::vector<const TestResult*> reportOrder(const GradeResult& r);
+// One test's result as lines of text, hints up to `level` (grader.h's Hint).
+std::string testText(const TestResult& t, int level);
 std::string formatText(const GradeResult& r, bool color);
 std::string formatJUnit(const GradeResult& r);
 nlohmann::json formatGradescope(const GradeResult& r);

@@ -81,7 +81,11 @@ SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::stri
             GlslCallGraph graph = readCallGraph("#version 330 core\n" + defines, defines.empty() ? functions : whole);
             for (const LabRule& rule : plan.rules)
                 for (const std::string& function : rule.functions) {
-                    auto ways = forbiddenCalls(graph, function, {rule.forbid.begin(), rule.forbid.end()});
+                    // Another task's function answers for its own calls.
+                    std::set<std::string> others;
+                    for (const auto& [name, task] : taskOf)
+                        if (name != function) others.insert(name);
+                    auto ways = forbiddenCalls(graph, function, {rule.forbid.begin(), rule.forbid.end()}, others);
                     for (const std::string& w : ways)
                         if (std::find(calls[function].begin(), calls[function].end(), w) == calls[function].end())
                             calls[function].push_back(w);
@@ -94,6 +98,7 @@ SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::stri
         for (const std::string& function : rule.functions) {
             if (!taskOf.count(function)) continue;
             const std::string& task = taskOf[function];
+            if (rule.scope == "lab") found.labWide.insert(task);
             if (!unreadable.empty()) {
                 found.unchecked[task] = "the lab's rule \"" + rule.name + "\" could not be checked, so " + function +
                                         " is not graded: the grader's GLSL reader stopped at " + unreadable +
@@ -103,12 +108,22 @@ SourceFindings checkSource(const Lab& lab, const TestPlan& plan, const std::stri
             if (calls[function].empty()) continue;
             std::string how;
             for (const std::string& c : calls[function]) how += (how.empty() ? "" : "; ") + c;
-            found.broken[task] = "breaks the lab's rule \"" + rule.name + "\": " + how + ". " + rule.why;
+            found.broken[task] = "breaks the lab's rule \"" + rule.name + "\": " + how + ". " + rule.why +
+                                 (rule.scope == "lab" ? " (This rule costs every test that uses " + function + ".)"
+                                                      : " (This costs " + task + "'s own tests only.)");
         }
     return found;
 }
 
-bool SourceFindings::refuses(const std::vector<std::string>& tasks) const {
+std::vector<std::string> SourceFindings::ruled(const std::vector<std::string>& uses, const std::string& own) const {
+    std::vector<std::string> tasks = {own};
+    for (const std::string& t : uses)
+        if (t != own && labWide.count(t)) tasks.push_back(t);
+    return tasks;
+}
+
+bool SourceFindings::refuses(const std::vector<std::string>& uses, const std::string& own) const {
+    std::vector<std::string> tasks = ruled(uses, own);
     for (const std::string& t : tasks)
         if (broken.count(t)) return false;
     for (const std::string& t : tasks)
@@ -116,13 +131,14 @@ bool SourceFindings::refuses(const std::vector<std::string>& tasks) const {
     return false;
 }
 
-std::string SourceFindings::blocking(const std::vector<std::string>& tasks) const {
+std::string SourceFindings::blocking(const std::vector<std::string>& uses, const std::string& own) const {
+    std::vector<std::string> tasks = ruled(uses, own);
     for (const std::string& t : tasks)
         if (broken.count(t)) return broken.at(t);
     for (const std::string& t : tasks)
         if (unchecked.count(t)) return unchecked.at(t);
     std::string names;
-    for (const std::string& t : tasks)
+    for (const std::string& t : uses)
         if (unwritten.count(t)) names += (names.empty() ? "" : ", ") + unwritten.at(t) + " (" + t + ")";
     return names.empty() ? "" : "not written yet (its body is still the stub's): " + names;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,15 @@ struct SourceFindings {
     std::map<std::string, std::string> unwritten;  // task -> its function, still the stub
     std::map<std::string, std::string> broken;     // task -> which rule, and how
     std::map<std::string, std::string> unchecked;  // task -> why its rule could not be checked
-    // What keeps a test that uses these tasks from being graded, or "".
-    std::string blocking(const std::vector<std::string>& tasks) const;
+    std::set<std::string> labWide;                 // tasks whose rule has scope "lab"
+    // What keeps a test of task `own` that uses `uses` from being graded, or
+    // "": a function it uses still the stub, or a rule broken (or left
+    // unchecked) by `own`'s function, or by one it uses whose rule's scope
+    // is the lab (plan.h's LabRule::scope).
+    std::string blocking(const std::vector<std::string>& uses, const std::string& own) const;
     // Whether that is a rule left unchecked (the verdict is then "refused").
-    bool refuses(const std::vector<std::string>& tasks) const;
+    bool refuses(const std::vector<std::string>& uses, const std::string& own) const;
+    std::vector<std::string> ruled(const std::vector<std::string>& uses, const std::string& own) const;
 };
 
 // `stubs` is what recordStubs wrote into the lab's golden manifest (an empty

@@ -22,6 +22,7 @@
 #include "autograder/goldens.h"
 #include "autograder/graded.h"
 #include "autograder/grader.h"
+#include "autograder/isolate.h"
 #include "autograder/mistakes.h"
 #include "autograder/probe.h"
 #include "autograder/source_checks.h"
@@ -113,7 +114,7 @@ class Worker {
                 r = result(plan_.tests[i], Verdict::Crash, std::string("the renderer failed: ") + e.what());
             }
             r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            r.output = printable(r.output);  // a driver's log may quote a student's bytes (#error caf\xe9)
+            r.summary = printable(r.summary);  // a driver's log may quote a student's bytes (#error caf\xe9)
             send(fd_, {{"result", toJson(r)}, {"cpu", processorSeconds() - cpu0}});
         }
         _exit(0);
@@ -127,8 +128,10 @@ class Worker {
     GradeOptions options_;
     std::unique_ptr<HeadlessContext> context_;
     std::unique_ptr<ProgramCache> programs_;
-    std::map<std::string, Program> probes_;                 // compiled before "ready", by suite
-    nlohmann::json signatures_ = nlohmann::json::object();  // golden/<lab>/mistakes.json's "mistakes"
+    std::map<std::string, Program> probes_;                     // compiled before "ready", by suite
+    std::map<std::string, std::vector<std::string>> isolated_;  // and what each was isolated from
+    nlohmann::json signatures_ = nlohmann::json::object();      // golden/<lab>/mistakes.json's "mistakes"
+    std::map<std::string, SolutionChange> mistakes_;            // their hints, from autograder/mistakes/<lab>/
     SourceFindings findings_;
     bool named_ = false;  // an image test of this worker has named a known mistake
 
@@ -155,8 +158,8 @@ class Worker {
                     return;
                 }
                 const FunctionSuite* suite = findFunctionSuite(lab_.id, t.name);
-                if (!suite || !findings_.blocking({suite->task}).empty()) continue;
-                probes_[suite->name()] = compileProbe(lab_, *suite, shaderDir_);
+                if (!suite || !findings_.blocking({suite->task}, suite->task).empty()) continue;
+                probes_[suite->name()] = probeFor(*suite, isolated_[suite->name()]);
                 return;
             }
         } catch (const Error&) {
@@ -228,25 +231,40 @@ class Worker {
     void loadSignatures() {
         try {
             signatures_ = nlohmann::json::parse(readTextFile(signaturesPath(lab_.id), 16 << 20)).at("mistakes");
+            for (SolutionChange& m : loadMistakes(lab_)) mistakes_[m.name] = std::move(m);
         } catch (const std::exception&) {
             signatures_ = nlohmann::json::object();  // no signatures: failures just get no mistake named
         }
     }
 
+    // A known mistake named in `r`: its two hints, the idea and the fix.
+    void nameMistake(TestResult& r, const std::string& name) const {
+        auto m = mistakes_.find(name);
+        if (m == mistakes_.end() || r.named(name)) return;
+        const nlohmann::json& sig = signatures_[name];
+        bool outputs = false;  // recorded outputs of its own task's function
+        for (const TestSpec& t : plan_.tests)
+            if (t.kind == "function" && t.task == m->second.task)
+                outputs |= sig.contains("functions") && sig["functions"].contains(t.name);
+        r.mistakes.push_back(name);
+        r.hints.push_back({"mistake", 1, m->second.concept, name, m->second.task, "", outputs});
+        r.hints.push_back({"mistake", 2, m->second.text, name, m->second.task, "", outputs});
+    }
+
     TestResult result(const TestSpec& s, Verdict v, const std::string& output) const {
         TestResult r;
         r.lab = lab_.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
-        r.maxScore = s.points, r.verdict = v, r.output = output;
+        r.maxScore = s.points, r.verdict = v, r.summary = output;
         r.score = v == Verdict::Pass ? s.points : 0;
         return r;
     }
 
     TestResult imageTest(const TestSpec& s) {
-        std::string blocked = findings_.blocking(s.uses);
-        if (!blocked.empty() && !findings_.refuses(s.uses))
+        std::string blocked = findings_.blocking(s.uses, s.task);
+        if (!blocked.empty() && !findings_.refuses(s.uses, s.task))
             return result(s, Verdict::Fail, "scene " + s.name + ": " + blocked);
         GradedRender g = gradedRender(lab_, s);
-        if (!blocked.empty()) {
+        if (!blocked.empty() && findings_.refuses(s.uses, s.task)) {
             // Refused only where the driver takes the program: one it cannot
             // compile either is a compile error, with the driver's message.
             programs_->get(sceneDefines(g.scene, lab_, g.step));
@@ -277,33 +295,35 @@ class Worker {
             saveImage(golden, base + "-expected.png");
             saveImage(differenceImage(yours, golden, 8), base + "-difference.png");
         }
-        std::string& out = r.output;
+        std::string& out = r.summary;
         out = "scene " + s.name + " (step " + std::to_string(step) + "): ";
         if (c.sizeMismatch) return out += "image size differs from the golden image", r;
         out += percentAgainstLimit(c.failedPercent(), s.failPercent) + " of pixels differ by more than " +
                format("%.3g", s.fail);
         if (c.nonFinite)
-            out += format("; %ld pixels are NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite);
+            out += format("; %ld pixel%s NaN or infinite (normalize(0), 0/0, sqrt of a negative?)", c.nonFinite,
+                          c.nonFinite == 1 ? " is" : "s are");
         else
             out += format("; largest difference %.3f (hard limit %.3g)", c.maxNeighbourhoodError, s.hardFail);
         if (ok) return r;
         float mine[4], want[4];
         yours.get(c.worstX, c.worstY, mine, 4);
         golden.get(c.worstX, c.worstY, want, 4);
-        out += "\n  worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
-               format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) + ", expected " +
-               format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2]));
+        r.details.push_back("worst pixel " + format("(%d, %d)", c.worstX, c.worstY) + " (from the top left): yours " +
+                            format("(%.3f, %.3f, %.3f)", double(mine[0]), double(mine[1]), double(mine[2])) +
+                            ", expected " +
+                            format("(%.3f, %.3f, %.3f)", double(want[0]), double(want[1]), double(want[2])));
         // The most specific word first: a known mistake these pixels match,
         // else the placeholder, else the scene's general hint.
         std::string mistake = matching() ? matchImageMistake(yours, c, s) : "";
         if (!mistake.empty()) {
             named_ = true;
-            out += "\n  this looks like a known mistake (" + mistake + "): " + signatures_[mistake].value("hint", "");
-            r.metrics["mistake"] = mistake;
+            nameMistake(r, mistake);
         } else if (placeholderShare(yours) > 0.2) {
-            out += "\n  hint: magenta is the TODO placeholder: a function this step calls is not written yet.";
+            r.hints.push_back(levelOneHint(
+                "placeholder", "magenta is the TODO placeholder: a function this step calls is not written yet."));
         } else if (!s.hint.empty()) {
-            out += "\n  hint: " + s.hint;
+            r.hints.push_back(levelOneHint("test", s.hint));
         }
         return r;
     }
@@ -329,8 +349,8 @@ class Worker {
     TestResult functionTest(const TestSpec& s) {
         const FunctionSuite* suite = findFunctionSuite(lab_.id, s.name);
         if (!suite) return result(s, Verdict::Crash, "grader error: no function suite '" + s.name + "' for " + lab_.id);
-        std::string blocked = findings_.blocking({suite->task});
-        if (!blocked.empty() && !findings_.refuses({suite->task}))
+        std::string blocked = findings_.blocking({suite->task}, suite->task);
+        if (!blocked.empty() && !findings_.refuses({suite->task}, suite->task))
             return result(s, Verdict::Fail, s.name + ": " + blocked);
         if (!blocked.empty()) {
             compileProbe(lab_, *suite, shaderDir_);  // as above: a program the driver rejects too is a compile error
@@ -338,7 +358,9 @@ class Worker {
         }
         std::vector<FunctionCase> cases = suite->cases();
         auto early = probes_.find(suite->name());
-        Program probe = early != probes_.end() ? std::move(early->second) : compileProbe(lab_, *suite, shaderDir_);
+        std::vector<std::string> isolatedFrom;
+        Program probe = early != probes_.end() ? std::move(early->second) : probeFor(*suite, isolatedFrom);
+        if (early != probes_.end()) isolatedFrom = isolated_[suite->name()];
         std::vector<Outputs> outputs = runProbe(*suite, probe, cases);
         FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
         if (std::string rule = hardwareRule(*suite);
@@ -352,14 +374,15 @@ class Worker {
         if (!score.problem.empty()) return result(s, Verdict::Crash, "grader error: " + score.problem);
         TestResult r = result(s, check.wrong ? Verdict::Fail : Verdict::Pass, "");
         r.score = score.points;
+        r.isolatedFrom = isolatedFrom;
         r.metrics = {{"cases", check.total},
                      {"wrong", check.wrong},
                      {"non_finite", check.nonFinite},
                      {"max_error", std::isfinite(check.maxError) ? check.maxError : -1.0}};
-        r.output = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
-                   " cases right" + (check.wrong ? format(", %.2f of %g points", r.score, s.points) : "");
+        r.summary = s.name + ": " + std::to_string(check.total - check.wrong) + " of " + std::to_string(check.total) +
+                    " cases right" + (check.wrong ? format(", %.2f of %g points", r.score, s.points) : "");
         if (long more = casesNotHere(*suite); more > 0) {
-            r.output +=
+            r.summary +=
                 format(" (the visible cases: the course's grader also runs %ld more, from the same groups)", more);
             r.metrics["cases_not_here"] = more;
         }
@@ -370,27 +393,40 @@ class Worker {
         for (auto& [name, sig] : signatures_.items()) {
             if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
             if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
-            r.output += "\n  this looks like a known mistake (" + name + "): " + sig.value("hint", "");
-            if (!r.metrics.contains("mistake")) r.metrics["mistake"] = name;
-            r.metrics["mistakes"].push_back(name);
+            nameMistake(r, name);
         }
         nlohmann::json groups = nlohmann::json::array();
         for (const GroupResult& g : score.groups) {
             groups.push_back(
                 {{"name", g.name}, {"cases", g.total}, {"wrong", g.wrong}, {"share", g.share}, {"earned", g.earned}});
             if (!g.wrong) continue;
-            r.output += format("\n  %s: %ld of %ld cases wrong%s, %.2f of %.2f points", g.name.c_str(), g.wrong,
-                               g.total, g.stiff ? " (all or nothing)" : "", s.points * g.earned, s.points * g.share);
-            r.output += "\n    simplest: " + caseLine(*suite, cases[size_t(g.simplest)], outputs[size_t(g.simplest)]);
-            if (g.worst != g.simplest)
-                r.output += "\n    worst:    " + caseLine(*suite, cases[size_t(g.worst)], outputs[size_t(g.worst)]);
+            FailingGroup f{g.name,
+                           g.wrong,
+                           g.total,
+                           g.stiff,
+                           s.points * g.earned,
+                           s.points * g.share,
+                           caseLine(*suite, cases[size_t(g.simplest)], outputs[size_t(g.simplest)]),
+                           ""};
+            if (g.worst != g.simplest) f.worst = caseLine(*suite, cases[size_t(g.worst)], outputs[size_t(g.worst)]);
+            r.groups.push_back(f);
             // A named mistake says it better than any group's general hint.
-            if (!g.hint.empty() && !r.metrics.contains("mistake")) r.output += "\n    general hint: " + g.hint;
+            if (!g.hint.empty() && r.mistakes.empty()) r.hints.push_back(levelOneHint("group", g.hint, g.name));
         }
         r.metrics["groups"] = groups;
-        if (check.nonFinite) r.output += "\n  " + std::to_string(check.nonFinite) + " results were NaN or infinite";
-        if (!s.hint.empty() && !r.metrics.contains("mistake")) r.output += "\n  general hint: " + s.hint;
+        if (check.nonFinite)
+            r.details.push_back(std::to_string(check.nonFinite) + (check.nonFinite == 1
+                                                                       ? " result was NaN or infinite"
+                                                                       : " results were NaN or infinite"));
+        if (!s.hint.empty() && r.mistakes.empty()) r.hints.push_back(levelOneHint("test", s.hint));
         return r;
+    }
+
+    // The suite's probe, isolated where the solutions are here (isolate.h).
+    Program probeFor(const FunctionSuite& suite, std::vector<std::string>& isolatedFrom) {
+        isolatedFrom.clear();
+        if (!options_.isolateFunctions) return compileProbe(lab_, suite, shaderDir_);
+        return isolatedProbe(lab_, plan_, suite, shaderDir_, isolatedFrom);
     }
 
     // A rule of the plan over this function, where the function takes a

@@ -28,6 +28,7 @@ grader_test(tasks_test "quick")
 grader_test(mirror_reference_test "quick;gl")
 grader_test(diamond_reference_test "gl;slow")
 grader_test(rules_test "slow;gl")
+grader_test(feedback_test "slow;gl")  # issue 26: root causes, isolation, hint levels, handout claims
 grader_test(grade_test "slow;gl")
 grader_test(robustness_test "slow;gl")
 grader_test(hostile_test "slow;gl;robustness")  # issue 27's attacks, each with its verdict and message

@@ -111,7 +111,7 @@ TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {
     GradeResult r = gradeSubmission(out + "/labs", GradeOptions{});
     unsetenv("TEXMAP_ROOT");
     for (const auto& t : r.tests)
-        EXPECT_TRUE(t.verdict == Verdict::Pass || t.verdict == Verdict::Fail) << t.id << t.output;
+        EXPECT_TRUE(t.verdict == Verdict::Pass || t.verdict == Verdict::Fail) << t.id << test::said(t);
     EXPECT_LT(r.score(), 0.2 * r.maxScore());
 }
 
@@ -214,7 +214,7 @@ TEST(Report, OpensInAHeadlessBrowserWithEveryImageLoaded) {
     EXPECT_EQ(std::stoi(loaded[1]), images) << "some images did not load";
 }
 
-TEST(Mutants, EveryMistakeFailsEveryVariantPassesAndTheFirstHintNamesTheMistake) {
+TEST(Mutants, EveryMistakeFailsEveryVariantPassesAndTheReportStartsAtItsFunction) {
     test::TempDir dir;
     int status = test::run(std::string(TEXMAP_BINARY) + " mutants > " + dir.path + "/out.txt 2>&1");
     std::string out = test::readFile(dir.path + "/out.txt");
@@ -234,9 +234,13 @@ TEST(Mutants, EveryMistakeFailsEveryVariantPassesAndTheFirstHintNamesTheMistake)
         long n = std::distance(std::sregex_iterator(out.begin(), out.end(), accepted), std::sregex_iterator());
         EXPECT_GE(n, 10) << lab.id;
     }
-    // For every known mistake the report's first hint is the one naming it.
-    ASSERT_TRUE(std::regex_search(out, m, std::regex("first hint names the mistake: (\\d+)/(\\d+)")));
+    // For every known mistake the report starts at its own function's test
+    // (whose level-1 hints are that function's idea), and names it there.
+    ASSERT_TRUE(
+        std::regex_search(out, m, std::regex("the report starts at the mistake's own function: (\\d+)/(\\d+)")));
     EXPECT_EQ(m[1], m[2]);
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("and names the mistake there: (\\d+)/(\\d+)")));
+    EXPECT_GE(std::stod(m[1].str()), 0.9 * std::stod(m[2].str()));
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 std::string failures(const GradeResult& r) {
     std::string s;
     for (const auto& t : r.tests)
-        if (t.verdict != Verdict::Pass) s += t.lab + " " + t.id + ": " + t.output + "\n";
+        if (t.verdict != Verdict::Pass) s += t.lab + " " + t.id + ": " + test::said(t) + "\n";
     return s;
 }
 
@@ -105,8 +105,8 @@ TEST(StubGrade, UntouchedStubsScoreNothingAndSaySo) {
     GradeResult r = gradeSubmission(std::string(TEXMAP_SOURCE_DIR) + "/labs", GradeOptions{});
     ASSERT_FALSE(r.tests.empty());
     for (const auto& t : r.tests) {
-        EXPECT_EQ(t.verdict, Verdict::Fail) << t.id << ": " << t.output;
-        EXPECT_NE(t.output.find("not written yet"), std::string::npos) << t.id << ": " << t.output;
+        EXPECT_EQ(t.verdict, Verdict::Fail) << t.id << ": " << test::said(t);
+        EXPECT_NE(test::said(t).find("not written yet"), std::string::npos) << t.id << ": " << test::said(t);
     }
     EXPECT_EQ(r.score(), 0);
 }
@@ -129,9 +129,9 @@ TEST(StubGrade, OneWrittenFunctionEarnsOnlyItsOwnTests) {
     GradeResult r = gradeSubmission(dir.path, o);
     for (const auto& t : r.tests) {
         if (t.id == "function:wrapIndex") {
-            EXPECT_EQ(t.verdict, Verdict::Pass) << t.output;
+            EXPECT_EQ(t.verdict, Verdict::Pass) << test::said(t);
         } else {
-            EXPECT_EQ(t.score, 0) << t.id << ": " << t.output;
+            EXPECT_EQ(t.score, 0) << t.id << ": " << test::said(t);
         }
     }
 }

@@ -1,5 +1,6 @@
 #include "autograder/tests/grader_test_util.h"
 
+#include "autograder/result_formats.h"
 #include "framework/error.h"
 
 #include <sys/wait.h>
@@ -67,6 +68,10 @@ std::vector<std::string> lines(const std::string& path) {
     std::ifstream in(path);
     for (std::string l; std::getline(in, l);) out.push_back(l);
     return out;
+}
+
+std::string said(const TestResult& t) {
+    return testText(t, 2);
 }
 
 const TestResult& byId(const GradeResult& r, const std::string& id) {

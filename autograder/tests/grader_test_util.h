@@ -28,6 +28,8 @@ int run(const std::string& command);
 bool backendWorksInChild(Backend backend);  // std::system, exit status
 std::string readFile(const std::string& path);
 std::vector<std::string> lines(const std::string& path);  // a file's lines
+// What a test's result says, every hint level included (result_formats.h).
+std::string said(const TestResult& t);
 // The result of test `id` ("image:plane"); throws Error when there is none.
 const TestResult& byId(const GradeResult& r, const std::string& id);
 

@@ -116,10 +116,11 @@ TEST_P(RuleBypass, ScoresZeroOnItsTaskAndNamesTheRule) {
                        [&](std::string& text) { rewrite(text, kRefract, b.before, b.body); });
     GradeResult r = gradeLabs(sub.path, {b.lab});
     const TestResult& task = test::byId(r, mirror ? "function:reflectEye" : "function:refractLecture");
-    EXPECT_EQ(task.score, 0) << task.output;
-    EXPECT_EQ(task.verdict, Verdict::Fail) << task.output;
-    EXPECT_NE(task.output.find(mirror ? "the lecture's reflection" : "the lecture's refraction"), std::string::npos)
-        << task.output;
+    EXPECT_EQ(task.score, 0) << test::said(task);
+    EXPECT_EQ(task.verdict, Verdict::Fail) << test::said(task);
+    EXPECT_NE(test::said(task).find(mirror ? "the lecture's reflection" : "the lecture's refraction"),
+              std::string::npos)
+        << test::said(task);
     EXPECT_LT(r.score(), r.maxScore() - task.maxScore + 1e-9) << "no full marks past the rule";
 }
 
@@ -135,12 +136,12 @@ TEST_F(Hostile, ARuleItCannotCheckRefusesItsTaskAndSaysWhy) {
         checkSource(lab, loadPlan(planPath(kRoot, lab.id)), sub.path + "/03-mirror", nlohmann::json::object());
     ASSERT_EQ(f.unchecked.size(), 1u);
     std::string task = f.unchecked.begin()->first;
-    EXPECT_TRUE(f.refuses({task}));
-    EXPECT_NE(f.blocking({task}).find("could not be checked"), std::string::npos) << f.blocking({task});
-    EXPECT_NE(f.blocking({task}).find("mirror.glsl:"), std::string::npos) << f.blocking({task});
+    EXPECT_TRUE(f.refuses({task}, task));
+    EXPECT_NE(f.blocking({task}, task).find("could not be checked"), std::string::npos) << f.blocking({task}, task);
+    EXPECT_NE(f.blocking({task}, task).find("mirror.glsl:"), std::string::npos) << f.blocking({task}, task);
     // A submission the driver rejects as well gets the compiler's verdict, not "refused".
     GradeResult r = gradeLabs(sub.path, {"03-mirror"});
-    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << t.output;
+    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << test::said(t);
 }
 
 // --- 4. Inputs that used to crash or stop the grader.
@@ -151,7 +152,7 @@ TEST_F(Hostile, ACommentLineOf30000CharactersGradesNormally) {
                    [](std::string& t) { t = "// " + std::string(30000, 'x') + "\n" + t; });
     GradeResult r = gradeLabs(sub.path, {"01-filters"});
     EXPECT_EQ(r.score(), r.maxScore());
-    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << t.output;
+    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << test::said(t);
 }
 
 TEST_F(Hostile, ALatin1FileNameIsListedEscapedAndEveryFormatIsWritten) {
@@ -172,8 +173,8 @@ TEST_F(Hostile, AnErrorDirectiveWithLatin1IsACompileErrorShownEscaped) {
     test::plantLab(sub.path, "01-filters", true, [](std::string& t) { t += "\n#error caf\xe9\n"; });
     GradeResult r = gradeLabs(sub.path, {"01-filters"});
     ASSERT_FALSE(r.tests.empty());
-    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << t.output;
-    EXPECT_NE(r.tests[0].output.find("caf\\xE9"), std::string::npos) << r.tests[0].output;
+    for (const auto& t : r.tests) EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << test::said(t);
+    EXPECT_NE(test::said(r.tests[0]).find("caf\\xE9"), std::string::npos) << test::said(r.tests[0]);
     EXPECT_TRUE(nlohmann::json::accept(formatResult(r, "json")));
 }
 
@@ -216,7 +217,7 @@ TEST_F(Hostile, AMacroThatExpandsBeyondAnyCompilerIsOneVerdictForTheLab) {
                 EXPECT_EQ(t.verdict, Verdict::Pass) << t.id;
                 continue;
             }
-            verdicts.insert(verdictName(t.verdict)), messages.insert(t.output);
+            verdicts.insert(verdictName(t.verdict)), messages.insert(test::said(t));
             EXPECT_EQ(t.score, 0);
         }
         EXPECT_EQ(verdicts.size(), 1u) << "one cause, one verdict (" << atOnce << " at once)";
@@ -392,7 +393,7 @@ TEST_F(Hostile, ACompileErrorInTheLabsFileIsShownFromTheRepositoryAndExplained) 
     GradeResult r = gradeLabs(sub.path, {"01-filters"});
     ASSERT_FALSE(r.tests.empty());
     std::string all;
-    for (const auto& t : r.tests) all += t.output + "\n";
+    for (const auto& t : r.tests) all += test::said(t) + "\n";
     EXPECT_NE(all.find("labs/01-filters/lab.frag:"), std::string::npos) << all;
     EXPECT_NE(all.find("lab's own lab.frag, which calls your functions"), std::string::npos) << all;
     EXPECT_EQ(all.find(kRoot + "/"), std::string::npos) << "an absolute path of the grader's checkout";
@@ -404,10 +405,11 @@ TEST_F(Hostile, AnEmptyFileIsSaidToBeEmpty) {
     GradeResult r = gradeLabs(sub.path, {"01-filters"});
     ASSERT_FALSE(r.tests.empty());
     for (const auto& t : r.tests) {
-        EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << t.output;
+        EXPECT_EQ(t.verdict, Verdict::CompileError) << t.id << ": " << test::said(t);
         EXPECT_EQ(t.score, 0);
     }
-    EXPECT_NE(r.tests[0].output.find("01-filters/filters.glsl is empty"), std::string::npos) << r.tests[0].output;
+    EXPECT_NE(test::said(r.tests[0]).find("01-filters/filters.glsl is empty"), std::string::npos)
+        << test::said(r.tests[0]);
 }
 
 TEST_F(Hostile, RecursionIsReportedAtTheStudentsLine) {
@@ -423,9 +425,9 @@ TEST_F(Hostile, RecursionIsReportedAtTheStudentsLine) {
     GradeResult r = gradeLabs(sub.path, {"01-filters"});
     ASSERT_FALSE(r.tests.empty());
     EXPECT_EQ(r.tests[0].verdict, Verdict::CompileError);
-    EXPECT_NE(r.tests[0].output.find("01-filters/filters.glsl:" + std::to_string(line) + ": deep -> deep"),
+    EXPECT_NE(test::said(r.tests[0]).find("01-filters/filters.glsl:" + std::to_string(line) + ": deep -> deep"),
               std::string::npos)
-        << r.tests[0].output;
+        << test::said(r.tests[0]);
 }
 
 TEST_F(Hostile, LabFoldersOneLevelDownAreFoundAndSaid) {
@@ -522,8 +524,9 @@ TEST_F(Hostile, VerdictsAreTheSameWithOneOrTwoLabsAtOnceOnALoadedMachine) {
     for (int atOnce : {1, 2}) {
         GradeResult r = gradeLabs(sub.path, {"01-filters"}, atOnce);
         for (const auto& t : r.tests) verdicts[atOnce].push_back(t.id + " " + verdictName(t.verdict));
-        EXPECT_EQ(test::byId(r, "image:closeup").verdict, Verdict::Timeout) << test::byId(r, "image:closeup").output;
-        EXPECT_EQ(test::byId(r, "image:far").verdict, Verdict::Pass) << test::byId(r, "image:far").output;
+        EXPECT_EQ(test::byId(r, "image:closeup").verdict, Verdict::Timeout)
+            << test::said(test::byId(r, "image:closeup"));
+        EXPECT_EQ(test::byId(r, "image:far").verdict, Verdict::Pass) << test::said(test::byId(r, "image:far"));
     }
     EXPECT_EQ(verdicts[1], verdicts[2]);
 }

@@ -42,18 +42,20 @@ TEST(Robustness, CompileErrorScoresThatLabZeroWithFileAndLineAndOthersStillGrade
         std::vector<const TestResult*> lab1 = ofLab(r, "01-filters");
         ASSERT_FALSE(lab1.empty());
         // Once, with the file and line, on the lab's first test; the others point there.
-        EXPECT_NE(lab1[0]->output.find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
-            << lab1[0]->output;
+        EXPECT_NE(test::said(*lab1[0]).find("01-filters/filters.glsl:" + std::to_string(line) + ":"), std::string::npos)
+            << test::said(*lab1[0]);
         for (const TestResult* t : lab1) {
             EXPECT_EQ(t->verdict, Verdict::CompileError) << t->id;
             EXPECT_EQ(t->score, 0);
             if (t != lab1[0]) {
-                EXPECT_EQ(t->output, "the lab's files do not compile: the compiler's message is under " + lab1[0]->id);
+                EXPECT_EQ(test::said(*t),
+                          "the lab's files do not compile: the compiler's message is under " + lab1[0]->id);
             }
-            EXPECT_EQ(t->output.find("texmap-submission"), std::string::npos)
-                << "the private copy's path leaked: " << t->output;
+            EXPECT_EQ(test::said(*t).find("texmap-submission"), std::string::npos)
+                << "the private copy's path leaked: " << test::said(*t);
         }
-        for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << t->output;
+        for (const TestResult* t : ofLab(r, "02-faces"))
+            EXPECT_EQ(t->verdict, Verdict::Pass) << t->id << test::said(*t);
     }
 }
 
@@ -85,7 +87,7 @@ TEST(Robustness, AChangedSignatureCostsOnlyTheTestsThatCallIt) {
             bool calls = spec.task == "L2.1" || std::count(spec.uses.begin(), spec.uses.end(), "L2.1");
             failing += calls;
             EXPECT_EQ(r.tests[i].verdict, calls ? Verdict::CompileError : Verdict::Pass)
-                << "labs at once " << atOnce << ": " << r.tests[i].id << ": " << r.tests[i].output;
+                << "labs at once " << atOnce << ": " << r.tests[i].id << ": " << test::said(r.tests[i]);
         }
         EXPECT_GE(failing, 2) << "the function test and an image of step 1";
         EXPECT_LT(failing, int(r.tests.size()) - 2);
@@ -131,8 +133,8 @@ TEST(Robustness, AnEndlessLoopTimesOutThatTestAndTheOtherTestsStillRun) {
     ASSERT_EQ(r.tests.size(), 3u);
     EXPECT_EQ(test::byId(r, "function:wrapIndex").verdict, Verdict::Pass);
     const TestResult& loop = test::byId(r, "image:closeup");
-    EXPECT_EQ(loop.verdict, Verdict::Timeout) << loop.output;
-    EXPECT_NE(loop.output.find("processor time"), std::string::npos) << loop.output;
+    EXPECT_EQ(loop.verdict, Verdict::Timeout) << test::said(loop);
+    EXPECT_NE(test::said(loop).find("processor time"), std::string::npos) << test::said(loop);
     EXPECT_EQ(test::byId(r, "function:levelOfDetail").verdict, Verdict::Pass);
     EXPECT_LT(r.seconds, 30) << "the timeout must cut the loop short";
 }
@@ -151,9 +153,9 @@ TEST(Robustness, ARendererThatCrashesCostsOnlyItsTests) {
     GradeResult r = gradeSubmission(sub.path, o);
     ASSERT_EQ(r.tests.size(), 3u);
     for (const auto& t : r.tests) {
-        EXPECT_EQ(t.verdict, Verdict::Crash) << t.id << ": " << t.output;
+        EXPECT_EQ(t.verdict, Verdict::Crash) << t.id << ": " << test::said(t);
         EXPECT_EQ(t.score, 0);
-        EXPECT_FALSE(t.output.empty());
+        EXPECT_FALSE(test::said(t).empty());
     }
     // The grader itself is fine, and so is the staging copy it grades from.
     o.memoryLimitMiB = 4096;
@@ -166,7 +168,7 @@ TEST(Robustness, MissingFilesCostOnlyTheirLab) {
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
     for (const TestResult* t : ofLab(r, "01-filters")) {
         EXPECT_EQ(t->verdict, Verdict::Missing);
-        EXPECT_NE(t->output.find("filters.glsl"), std::string::npos);
+        EXPECT_NE(test::said(*t).find("filters.glsl"), std::string::npos);
     }
     for (const TestResult* t : ofLab(r, "02-faces")) EXPECT_EQ(t->verdict, Verdict::Pass);
 }
@@ -186,9 +188,9 @@ TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
         EXPECT_TRUE(noted) << says;
         // Refused is not missing: every test of the lab says which file and why.
         for (const TestResult* t : ofLab(r, "01-filters")) {
-            EXPECT_EQ(t->verdict, Verdict::Refused) << t->output;
-            EXPECT_NE(t->output.find("01-filters/filters.glsl"), std::string::npos) << t->output;
-            EXPECT_NE(t->output.find(says), std::string::npos) << t->output;
+            EXPECT_EQ(t->verdict, Verdict::Refused) << test::said(*t);
+            EXPECT_NE(test::said(*t).find("01-filters/filters.glsl"), std::string::npos) << test::said(*t);
+            EXPECT_NE(test::said(*t).find(says), std::string::npos) << test::said(*t);
         }
         // The window and `render` refuse the same file, naming it.
         const Lab& lab = findLab("01-filters");
@@ -217,8 +219,8 @@ TEST(Robustness, LinksHugeFilesAndBinaryJunkAreRefusedAndExtrasListed) {
     fs::create_directory_symlink(solutions + "/01-filters", sub.path + "/01-filters");
     GradeResult r = gradeSubmission(sub.path, GradeOptions{});
     for (const TestResult* t : ofLab(r, "01-filters")) {
-        EXPECT_EQ(t->verdict, Verdict::Refused) << t->output;
-        EXPECT_NE(t->output.find("symbolically linked folder"), std::string::npos) << t->output;
+        EXPECT_EQ(t->verdict, Verdict::Refused) << test::said(*t);
+        EXPECT_NE(test::said(*t).find("symbolically linked folder"), std::string::npos) << test::said(*t);
     }
 }
 

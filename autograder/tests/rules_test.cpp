@@ -51,21 +51,22 @@ TEST_P(HardwareCallIn, SampleBilinearIsFlaggedByRuleAndName) {
     o.labs = {"01-filters"};
     GradeResult r = gradeSubmission(dir.path, o);
     bool expectFlag = std::string(call.name) != "CommentedOutIsFine";
+    // A break costs the task's own tests (its function test and the image
+    // tests of its task) and says so; a caller (trilinear, graded with the
+    // course's own bilinear) and another task's scene keep what they earn.
     for (const auto& t : r.tests) {
-        if (t.id != "function:sampleBilinear" && t.id != "function:sampleTrilinear" && t.id != "image:plane") continue;
+        const bool own = t.id == "function:sampleBilinear" || t.id == "image:closeup" || t.id == "image:texel-edges";
         if (!expectFlag) {
-            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << t.output;
-            continue;
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << test::said(t);
+        } else if (own) {
+            EXPECT_EQ(t.score, 0) << t.id;
+            EXPECT_NE(test::said(t).find("no hardware sampler"), std::string::npos) << t.id << ": " << test::said(t);
+            EXPECT_NE(test::said(t).find("sampleBilinear"), std::string::npos) << t.id << ": " << test::said(t);
+            EXPECT_NE(test::said(t).find("L1.3's own tests only"), std::string::npos) << t.id << ": " << test::said(t);
+        } else if (t.kind == "function") {
+            EXPECT_EQ(t.verdict, Verdict::Pass) << "a rule costs only its task's tests: " << t.id;
         }
-        EXPECT_EQ(t.score, 0) << t.id;
-        EXPECT_NE(t.output.find("no hardware sampler"), std::string::npos) << t.id << ": " << t.output;
-        EXPECT_NE(t.output.find("sampleBilinear"), std::string::npos) << t.id << ": " << t.output;
     }
-    if (expectFlag)
-        for (const auto& t : r.tests)
-            if (t.id == "function:wrapIndex") {
-                EXPECT_EQ(t.verdict, Verdict::Pass) << "a rule costs only what it touches";
-            }
 }
 
 INSTANTIATE_TEST_SUITE_P(Ways, HardwareCallIn, ::testing::ValuesIn(kCalls),
@@ -90,12 +91,12 @@ TEST(Rules, AForbiddenCallThroughTheBorrowedLab3FileIsFlagged) {
     bool seen = false;
     for (const auto& t : r.tests) {
         if (t.lab == "03-mirror") {
-            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << t.output;
+            EXPECT_EQ(t.verdict, Verdict::Pass) << t.id << ": " << test::said(t);
         }
         if (t.lab != "04-diamond" || t.id != "function:refractLecture") continue;
         seen = true;
-        EXPECT_EQ(t.score, 0) << t.output;
-        EXPECT_NE(t.output.find("refractLecture -> bentRay calls refract()"), std::string::npos) << t.output;
+        EXPECT_EQ(t.score, 0) << test::said(t);
+        EXPECT_NE(test::said(t).find("refractLecture -> bentRay calls refract()"), std::string::npos) << test::said(t);
     }
     EXPECT_TRUE(seen);
 }
@@ -122,8 +123,8 @@ task = "L1.2"
     GradeResult r = gradeSubmission(dir.path, GradeOptions{});
     ASSERT_EQ(r.tests.size(), 1u);
     EXPECT_EQ(r.tests[0].score, 0);
-    EXPECT_NE(r.tests[0].output.find("only texelFetch"), std::string::npos) << r.tests[0].output;
-    EXPECT_NE(r.tests[0].output.find("sampler settings"), std::string::npos) << r.tests[0].output;
+    EXPECT_NE(test::said(r.tests[0]).find("only texelFetch"), std::string::npos) << test::said(r.tests[0]);
+    EXPECT_NE(test::said(r.tests[0]).find("sampler settings"), std::string::npos) << test::said(r.tests[0]);
 }
 
 TEST(GlslSource, ExpandsMacrosAndFindsEachFunctionsCalls) {

@@ -153,28 +153,44 @@ TEST(StudentCopy, TheMeaningCheckSeesARenamedCopy) {
     EXPECT_NE(blocks(a), blocks(c));
 }
 
-// `./texmap ...` in code spans (which may wrap) and code blocks.
+// Every texmap command in code spans (which may wrap) and code blocks,
+// however it is spelt (`./texmap`, `texmap`, `$TEXMAP`, `build/release/texmap`),
+// as `./texmap ...`: a command shown in a form that fails in the copy is a
+// command that fails.
 std::vector<std::string> documentedCommands(const std::string& markdown) {
+    static const std::regex program(R"(^(?:\$\{?TEXMAP\}?|(?:\./)?build/[a-z]+/texmap|(?:\./)?texmap) )");
     std::vector<std::string> out;
-    std::string text = markdown;
     bool block = false;
-    std::istringstream lines(text);
+    std::istringstream lines(markdown);
     for (std::string line; std::getline(lines, line);) {
         if (line.rfind("```", 0) == 0) {
             block = !block;
             continue;
         }
-        if (block && line.rfind("./texmap ", 0) == 0) out.push_back(line.substr(0, line.find('#')));
+        line = std::regex_replace(line, std::regex("^\\s*\\$ "), "");  // a shell prompt
+        if (block && std::regex_search(line, program)) out.push_back(line.substr(0, line.find('#')));
     }
-    std::string spans = std::regex_replace(text, std::regex("\n"), " ");
-    std::regex span("`(\\./texmap [^`]+)`");
+    std::string spans = std::regex_replace(markdown, std::regex("\n"), " ");
+    // In prose a bare `texmap bench` names a verb; a command there has a path.
+    std::regex span(R"(`((?:\$\{?TEXMAP\}?|(?:\./)?build/[a-z]+/texmap|\./texmap) [^`]+)`)");
     for (auto it = std::sregex_iterator(spans.begin(), spans.end(), span); it != std::sregex_iterator(); ++it)
         out.push_back((*it)[1]);
     for (std::string& c : out) {
+        c = std::regex_replace(c, program, "./texmap ");
         c = std::regex_replace(c, std::regex("\\s+"), " ");
         c = std::regex_replace(c, std::regex("^ +| +$"), "");
     }
     return out;
+}
+
+TEST(StudentCopy, FindsEveryCommandHoweverItIsSpelt) {
+    std::string md =
+        "Run `./texmap run 01-filters` or `$TEXMAP grade`; `texmap bench` is a verb.\n```\n$TEXMAP render 03-mirror "
+        "plane -o a.png\n"
+        "build/release/texmap info   # the renderer\n$ ./texmap tasks\nls texmap/\n```\n";
+    std::vector<std::string> want = {"./texmap render 03-mirror plane -o a.png", "./texmap info", "./texmap tasks",
+                                     "./texmap run 01-filters", "./texmap grade"};
+    EXPECT_EQ(documentedCommands(md), want);
 }
 
 TEST(StudentCopy, BuildsFromScratchGradesAndRunsEveryCommandItsDocumentsShow) {
