@@ -38,6 +38,7 @@ table { border-collapse: collapse; } td, th { padding: 2px 10px; text-align: lef
 .images { display: flex; gap: 1em; } .images figure { margin: 0; }
 .images img { width: 256px; image-rendering: pixelated; border: 1px solid #ccc; background: #888; }
 pre { white-space: pre-wrap; background: #f3f3f3; padding: .6em; }
+.fix li { margin-bottom: 1em; }
 </style></head><body>
 <h1>Texmap Labs: )" + std::string(total) +
                        R"(</h1>
@@ -53,6 +54,27 @@ pre { white-space: pre-wrap; background: #f3f3f3; padding: .6em; }
                 verdictName(t.verdict) + "</td><td>" + pts + "</td></tr>\n";
     }
     html += "</table>\n";
+    // What to fix, root causes first (result_formats.h's reportOrder): each
+    // with what it explains, linked to the tests' own sections below.
+    std::vector<const TestResult*> order = reportOrder(r);
+    if (!order.empty()) html += "<h2 id=\"what-to-fix\">What to fix</h2>\n<ol class=\"fix\">\n";
+    for (const TestResult* t : order) {
+        auto link = [](const TestResult& u) {
+            return "<a href=\"#" + escape(u.lab + "-" + u.id) + "\">" + escape(u.lab + " " + u.id) + "</a>";
+        };
+        html += "<li>" + link(*t) + " <span class=\"fail\">" + verdictName(t->verdict) + "</span><pre>" +
+                escape(testText(*t, r.hintLevel)) + "</pre>";
+        std::string explained;
+        for (const auto& u : r.tests)
+            if (u.verdict == Verdict::Fail && u.lab == t->lab && !u.rootTask.empty() && t->kind == "function" &&
+                "function:" + u.rootFunction == t->id)
+                explained += (explained.empty() ? "" : ", ") + link(u);
+        if (!explained.empty())
+            html += "<p>These tests use " + escape(t->name) +
+                    " and fail too; grade again once it passes: " + explained + "</p>";
+        html += "</li>\n";
+    }
+    if (!order.empty()) html += "</ol>\n";
     for (const auto& t : r.tests) {
         html += "<div class=\"test\" id=\"" + escape(t.lab + "-" + t.id) + "\"><h2>" + escape(t.lab + " " + t.id) +
                 " <span class=\"" + (t.verdict == Verdict::Pass ? "pass" : "fail") + "\">" + verdictName(t.verdict) +
