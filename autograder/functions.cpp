@@ -315,14 +315,25 @@ FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase
 
 nlohmann::json recordWrongOutputs(const std::vector<Outputs>& outputs, const FunctionCheck& check) {
     nlohmann::json wrong = nlohmann::json::array();
-    for (size_t i = 0; i < outputs.size() && wrong.size() < 32; ++i)
+    for (size_t i = 0; i < outputs.size() && wrong.size() < kRecordedWrongCases; ++i)
         if (check.caseWrong[i]) wrong.push_back({i, outputs[i]});  // nlohmann writes NaN and infinity as null
     return wrong;
 }
 
 bool matchesRecordedOutputs(const nlohmann::json& recorded, const std::vector<FunctionCase>& cases,
-                            const std::vector<Outputs>& outputs, double tolerance) {
+                            const std::vector<Outputs>& outputs, double tolerance, const std::vector<bool>& wrong) {
     if (!recorded.is_array() || recorded.empty()) return false;
+    // Wrong exactly where the mistake is, over the cases its record covers
+    // (all of them, where it has fewer than the most it keeps): a mistake
+    // wrong on a few of the cases this one gets wrong is another mistake.
+    if (!wrong.empty()) {
+        size_t covered = recorded.size() < kRecordedWrongCases ? wrong.size() : recorded.back()[0].get<size_t>() + 1;
+        std::vector<bool> theirs(std::min(covered, wrong.size()), false);
+        for (const auto& entry : recorded)
+            if (entry[0].get<size_t>() < theirs.size()) theirs[entry[0].get<size_t>()] = true;
+        for (size_t i = 0; i < theirs.size(); ++i)
+            if (theirs[i] != wrong[i]) return false;
+    }
     for (const auto& entry : recorded) {
         size_t i = entry[0].get<size_t>();
         if (i >= outputs.size() || entry[1].size() != outputs[i].size()) return false;

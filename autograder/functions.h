@@ -119,11 +119,15 @@ FunctionScore scoreFunction(const TestSpec& spec, const std::vector<FunctionCase
 // "CALL returned X, expected Y".
 std::string caseLine(const FunctionSuite& suite, const FunctionCase& c, const Outputs& got);
 
-// A known mistake's outputs on its first wrong cases (at most 32):
-// [[case index, [output floats]], ...], NaN and infinity as null.
+// A known mistake's outputs on its first wrong cases (at most
+// kRecordedWrongCases): [[case index, [output floats]], ...], NaN and
+// infinity as null.
+constexpr size_t kRecordedWrongCases = 32;
 nlohmann::json recordWrongOutputs(const std::vector<Outputs>& outputs, const FunctionCheck& check);
-// Whether `outputs` are those recorded, within the tolerances.
+// Whether `outputs` are those recorded, within the tolerances, and, given
+// `wrong` (the student's wrong cases), wrong on the same cases as far as
+// the record goes.
 bool matchesRecordedOutputs(const nlohmann::json& recorded, const std::vector<FunctionCase>& cases,
-                            const std::vector<Outputs>& outputs, double tolerance);
+                            const std::vector<Outputs>& outputs, double tolerance, const std::vector<bool>& wrong = {});
 
 }  // namespace texmap

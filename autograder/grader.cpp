@@ -108,7 +108,7 @@ std::string seconds(double s) {
 
 TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string& output) {
     TestResult r;
-    r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
+    r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility, r.task = s.task;
     r.maxScore = s.points, r.verdict = v, r.summary = output;
     return r;
 }
@@ -263,6 +263,43 @@ void forEachText(TestResult& t, F f) {
     for (FailingGroup& g : t.groups) f(g.simplest), f(g.worst);
 }
 
+// A lab that runs another lab's student file (lab 4's images call the lab 3
+// functions): an image that fails with no root in its own lab points at the
+// earliest failing function test of the borrowed lab, where that lab was
+// graded too; where it was not, a note says to grade it.
+void pointAtBorrowedLabs(const std::vector<const Lab*>& labs, GradeResult& result) {
+    for (const Lab* lab : labs)
+        for (const std::string& file : lab->borrowedFiles) {
+            const std::string other = file.substr(0, file.find('/'));
+            const TestResult* root = nullptr;
+            bool graded = false;
+            for (const TestResult& t : result.tests) {
+                if (t.lab != other) continue;
+                graded = true;
+                if (t.kind == "function" && t.verdict == Verdict::Fail && t.rootTask.empty() &&
+                    (!root || taskBefore(t.task, root->task)))
+                    root = &t;
+            }
+            bool unexplained = false;
+            for (TestResult& t : result.tests) {
+                if (t.lab != lab->id || t.kind == "function" || t.verdict != Verdict::Fail || !t.rootTask.empty())
+                    continue;
+                unexplained = true;
+                if (!root) continue;
+                // Its general hint is about this lab's own functions, which pass.
+                std::vector<Hint> kept;
+                for (const Hint& h : t.hints)
+                    if (h.kind == "mistake") kept.push_back(h);
+                t.hints = kept;
+                t.rootLab = other, t.rootFunction = root->name, t.rootTask = root->task;
+            }
+            if (unexplained && !graded)
+                result.notes.push_back(lab->id + "'s images also run your " + other + " functions (" + file +
+                                       "), which this run did not grade: where " + lab->id +
+                                       "'s function tests pass and its images fail, grade --lab " + other + " too");
+        }
+}
+
 }  // namespace
 
 double timeLimitOf(const TestSpec& test, const GradeOptions& options) {
@@ -333,6 +370,7 @@ nlohmann::json toJson(const TestResult& t) {
                         {"kind", t.kind},
                         {"name", t.name},
                         {"visibility", t.visibility},
+                        {"task", t.task},
                         {"score", t.score},
                         {"max_score", t.maxScore},
                         {"seconds", t.seconds},
@@ -343,7 +381,7 @@ nlohmann::json toJson(const TestResult& t) {
                         {"hints", hints},
                         {"mistakes", t.mistakes},
                         {"metrics", t.metrics}};
-    if (!t.rootTask.empty()) j["root"] = {{"task", t.rootTask}, {"function", t.rootFunction}};
+    if (!t.rootTask.empty()) j["root"] = {{"lab", t.rootLab}, {"task", t.rootTask}, {"function", t.rootFunction}};
     if (!t.isolatedFrom.empty()) j["isolated_from"] = t.isolatedFrom;
     return j;
 }
@@ -352,6 +390,7 @@ TestResult testFromJson(const nlohmann::json& j) {
     TestResult t;
     t.lab = j.at("lab"), t.id = j.at("id"), t.kind = j.at("kind"), t.name = j.at("name");
     t.visibility = j.at("visibility"), t.score = j.at("score"), t.maxScore = j.at("max_score");
+    t.task = j.value("task", "");
     t.seconds = j.at("seconds"), t.verdict = parseVerdict(j.at("verdict")), t.summary = j.at("summary");
     t.details = j.value("details", std::vector<std::string>{});
     for (const auto& h : j.value("hints", nlohmann::json::array()))
@@ -361,7 +400,9 @@ TestResult testFromJson(const nlohmann::json& j) {
         t.groups.push_back({g.at("name"), g.at("wrong"), g.at("cases"), g.at("stiff"), g.at("earned"), g.at("worth"),
                             g.at("simplest"), g.at("worst")});
     t.mistakes = j.value("mistakes", std::vector<std::string>{});
-    if (j.contains("root")) t.rootTask = j["root"].at("task"), t.rootFunction = j["root"].at("function");
+    if (j.contains("root"))
+        t.rootLab = j["root"].value("lab", t.lab), t.rootTask = j["root"].at("task"),
+        t.rootFunction = j["root"].at("function");
     t.isolatedFrom = j.value("isolated_from", std::vector<std::string>{});
     t.metrics = j.value("metrics", nlohmann::json::object());
     return t;
@@ -506,6 +547,7 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
                         for (size_t at; (at = text.find(prefix)) != std::string::npos;) text.erase(at, prefix.size());
                 });
         }
+        pointAtBorrowedLabs(labs, result);
     } catch (...) {
         removeStaging(sub);
         throw;

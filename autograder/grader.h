@@ -77,6 +77,7 @@ struct FailingGroup {
 // the hint level the course allows. Nothing after the worker edits text.
 struct TestResult {
     std::string lab, id, kind, name, visibility = "visible";
+    std::string task;  // the task it checks, "L1.3"
     double score = 0, maxScore = 0, seconds = 0;
     Verdict verdict = Verdict::Fail;
     std::string summary;                // one line: the metric against its bound, or why it did not run
@@ -87,6 +88,7 @@ struct TestResult {
     // The student function to fix first, when another function this test
     // uses fails its own test: its task and name (the deepest such).
     std::string rootTask, rootFunction;
+    std::string rootLab;  // the lab whose test that is: this one, or a lab whose file this lab borrows
     // Student functions this function test ran with the course's own
     // versions of, so that only its own function's work counts.
     std::vector<std::string> isolatedFrom;

@@ -66,9 +66,7 @@ pre { white-space: pre-wrap; background: #f3f3f3; padding: .6em; }
                 escape(testText(*t, r.hintLevel)) + "</pre>";
         std::string explained;
         for (const auto& u : r.tests)
-            if (u.verdict == Verdict::Fail && u.lab == t->lab && !u.rootTask.empty() && t->kind == "function" &&
-                "function:" + u.rootFunction == t->id)
-                explained += (explained.empty() ? "" : ", ") + link(u);
+            if (explains(*t, u)) explained += (explained.empty() ? "" : ", ") + link(u);
         if (!explained.empty())
             html += "<p>These tests use " + escape(t->name) +
                     " and fail too; grade again once it passes: " + explained + "</p>";

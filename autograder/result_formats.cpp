@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,8 @@ std::string testText(const TestResult& t, int level) {
     std::string out = t.summary;
     for (const std::string& d : t.details) out += "\n  " + d;
     if (!t.rootTask.empty())
-        out += "\n  " + t.rootFunction + " (" + t.rootTask + ") fails its own test" +
+        out += "\n  " + t.rootFunction + " (" + t.rootTask +
+               (t.rootLab.empty() || t.rootLab == t.lab ? "" : ", " + t.rootLab) + ") fails its own test" +
                (t.kind == "function" ? ": this function calls it, so fix that first and grade again"
                                      : ": this scene uses it, so fix that first and grade again");
     if (!t.isolatedFrom.empty()) {
@@ -75,10 +77,22 @@ std::string testText(const TestResult& t, int level) {
     return out;
 }
 
+bool sameStop(const TestResult& a, const TestResult& b) {
+    return a.lab == b.lab && a.verdict == b.verdict && a.verdict != Verdict::Fail && a.summary == b.summary;
+}
+
+bool explains(const TestResult& root, const TestResult& t) {
+    return t.verdict == Verdict::Fail && !t.rootTask.empty() && root.kind == "function" &&
+           (t.rootLab.empty() ? t.lab : t.rootLab) == root.lab && "function:" + t.rootFunction == root.id;
+}
+
 std::vector<const TestResult*> reportOrder(const GradeResult& r) {
     std::vector<const TestResult*> order;
+    // What stopped a lab's tests from running is said once for all of them.
     for (const auto& t : r.tests)
-        if (t.verdict != Verdict::Pass && t.verdict != Verdict::Fail) order.push_back(&t);
+        if (t.verdict != Verdict::Pass && t.verdict != Verdict::Fail &&
+            std::none_of(order.begin(), order.end(), [&](const TestResult* o) { return sameStop(*o, t); }))
+            order.push_back(&t);
     for (const auto& t : r.tests)
         if (t.verdict == Verdict::Fail && t.kind == "function" && t.rootTask.empty()) order.push_back(&t);
     for (const auto& t : r.tests)
@@ -113,11 +127,13 @@ std::string formatText(const GradeResult& r, bool color) {
                testText(*t, r.hintLevel) + "\n";
         std::string explained;
         for (const auto& u : r.tests)
-            if (u.verdict == Verdict::Fail && u.lab == t->lab && !u.rootTask.empty() && t->kind == "function" &&
-                "function:" + u.rootFunction == t->id)
-                explained += (explained.empty() ? "" : ", ") + u.id;
+            if (explains(*t, u))
+                explained += (explained.empty() ? "" : ", ") + (u.lab == t->lab ? "" : u.lab + " ") + u.id;
         if (!explained.empty())
             out += "  these tests use " + t->name + " and fail too; grade again once it passes: " + explained + "\n";
+        long same = std::count_if(r.tests.begin(), r.tests.end(),
+                                  [&](const TestResult& u) { return &u != t && sameStop(*t, u); });
+        if (same) out += "  (the same for " + std::to_string(same) + " more tests of " + t->lab + ")\n";
     }
     for (const auto& n : r.notes) out += "\nnote: " + n + "\n";
     if (!r.ignored.empty()) {

@@ -15,6 +15,11 @@ namespace texmap {
 // function explains (the tests it explains are listed under it), then the
 // image tests no function explains. A test a root explains is not in it.
 std::vector<const TestResult*> reportOrder(const GradeResult& r);
+// Whether two tests were stopped by one cause (a missing file, a compile
+// error): the same lab, verdict and message.
+bool sameStop(const TestResult& a, const TestResult& b);
+// Whether `t` fails because of `root`'s function (t's root is it).
+bool explains(const TestResult& root, const TestResult& t);
 // One test's result as lines of text, hints up to `level` (grader.h's Hint).
 std::string testText(const TestResult& t, int level);
 std::string formatText(const GradeResult& r, bool color);

@@ -116,7 +116,7 @@ void explainFailures(const TestPlan& plan, std::vector<TestResult>& tests, const
             if (deepest && (root.empty() || taskBefore(c, root))) root = c;
         }
         if (root.empty()) continue;
-        t.rootTask = root, t.rootFunction = byTask[root].function;
+        t.rootLab = t.lab, t.rootTask = root, t.rootFunction = byTask[root].function;
         // The general hints are about this test's own mistakes; the root's
         // test speaks for it now. A named mistake of the root stays.
         std::vector<Hint> specific;

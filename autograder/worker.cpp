@@ -254,7 +254,7 @@ class Worker {
     TestResult result(const TestSpec& s, Verdict v, const std::string& output) const {
         TestResult r;
         r.lab = lab_.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
-        r.maxScore = s.points, r.verdict = v, r.summary = output;
+        r.task = s.task, r.maxScore = s.points, r.verdict = v, r.summary = output;
         r.score = v == Verdict::Pass ? s.points : 0;
         return r;
     }
@@ -392,7 +392,8 @@ class Worker {
         // matrix and a missing shift, and then both are named).
         for (auto& [name, sig] : signatures_.items()) {
             if (!sig.contains("functions") || !sig["functions"].contains(s.name)) continue;
-            if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance)) continue;
+            if (!matchesRecordedOutputs(sig["functions"][s.name], cases, outputs, s.tolerance, check.caseWrong))
+                continue;
             nameMistake(r, name);
         }
         nlohmann::json groups = nlohmann::json::array();
