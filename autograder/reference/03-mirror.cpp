@@ -20,9 +20,6 @@ using glm::vec4;
 double maxAbs(dvec4 v) {
     return std::max(std::max(std::fabs(v.x), std::fabs(v.y)), std::max(std::fabs(v.z), std::fabs(v.w)));
 }
-double maxAbs(dvec3 v) {
-    return std::max(std::max(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
-}
 
 std::string show(vec3 v) {
     return format("vec3(%.7g, %.7g, %.7g)", v.x, v.y, v.z);
@@ -197,9 +194,18 @@ std::vector<FunctionCase> towardsCases() {
         c.in = {c0.p, c0.q};
         dvec3 d = dvec3(c0.q) - dvec3(c0.p);
         c.expected = {glm::length(d) > 0 ? d / glm::length(d) : dvec3(0)};
-        // q - p rounds once in float: relative to the larger of the two.
-        c.tolerance =
-            1e-6 + 2e-7 * std::max(maxAbs(dvec3(c0.p)), maxAbs(dvec3(c0.q))) / std::max(glm::length(d), 1e-30);
+        // q - p rounds once in float, per component, by at most half an ulp
+        // of the larger, except where it is exact (Sterbenz: q and p within a
+        // factor 2 of each other, or one of them 0); then the direction
+        // moves by that over |q - p|, on top of normalize's own 1e-6.
+        double rounding = 0;
+        for (int k = 0; k < 3; ++k) {
+            double a = c0.p[k], b = c0.q[k];
+            bool exact =
+                a == 0 || b == 0 || (a * b > 0 && std::fabs(b) / 2 <= std::fabs(a) && std::fabs(a) <= 2 * std::fabs(b));
+            if (!exact) rounding += std::pow(std::ldexp(std::max(std::fabs(a), std::fabs(b)), -24), 2);
+        }
+        c.tolerance = 1e-6 + std::sqrt(rounding) / std::max(glm::length(d), 1e-30);
         if (glm::length(d) == 0) c.tolerance = 0;
         c.call = "unitTowards(" + show(c0.p) + ", " + show(c0.q) + ")";
         c.group = c0.group;
@@ -328,6 +334,9 @@ std::vector<FunctionCase> intersectCases() {
     add({0.5f, 0.5f, 1}, {0, 1, -1e-7f}, id, idName, "parallel and nearly parallel");
     add({0.5f, 0.5f, 1}, {1e-20f, 0, -1e-30f}, id, idName, "parallel and nearly parallel");
     add({0, 0, 1}, {1, 0, 0}, toWall, wallName, "parallel and nearly parallel");
+    // Nearly parallel and still a hit: |r'_z| far below any epsilon a guard might pick.
+    add({0.1f, 0.5f, 5e-4f}, {1e-4f, 0, -1e-6f}, id, idName, "parallel and nearly parallel");  // s = 500
+    add({0.2f, 0.5f, 1e-6f}, {1, 0, -2e-6f}, id, idName, "parallel and nearly parallel");      // s = 0.5
     // On the border and the corners: values exact in float, so a hit on the edge is a hit.
     add({1, 0.5f, 1}, {0, 0, -1}, id, idName, "on the border and corners");
     add({0, 0.5f, 2}, {0, 0, -0.5f}, id, idName, "on the border and corners");

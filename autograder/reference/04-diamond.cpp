@@ -2,6 +2,7 @@
 // 1.4 in double precision from the float inputs the GPU receives: u, u' and
 // s', the sphere's far root, a plane's exit, Schlick, the Fresnel equations
 // for unpolarized light and Peter's dispersion formula for diamond.
+#include <algorithm>
 #include <cmath>
 
 #include "autograder/functions.h"
@@ -89,6 +90,10 @@ std::vector<FunctionCase> refractCases() {
     add(unit(0.6, 0, 0.8), vec3(0, 0, 1), 0.999f, "very large and very small ratios");
     add(unit(0.005, 0, -1), vec3(0, 0, 1), 100, "very large and very small ratios");
     add(unit(0.02, 0, -1), vec3(0, 0, 1), 100, "past the critical angle");
+    // On the way in, into a stone less dense than what is around it (the
+    // 0.75 bubble): v and n on the same side, no ray gets through.
+    add(unit(0.9, 0, 0.4), vec3(0, 0, 1), 1 / 0.75f, "past the critical angle");
+    add(unit(-0.2, 0.8, 0.3), unit(0.1, 0.2, 0.97), 1 / 0.75f, "past the critical angle");
     return out;
 }
 
@@ -158,6 +163,9 @@ std::vector<FunctionCase> planeCases() {
     add(vec3(0.1f, 0.1f, -0.2f), unit(0.8, -0.2, 0.5), slanted, "heading out");
     add(vec3(-0.5f, 0, 0), vec3(0.25f, 0, 0), side, "heading out");  // d not unit: s = 6
     add(vec3(0.3f, 0.2f, 0), unit(1, 0.9, 0), side, "heading out");
+    // Leaving at a grazing slant: dot(n, d) far below any epsilon a guard might pick.
+    add(vec3(0), unit(1, 1e-4, 0), top, "heading out");  // s = 3300
+    add(vec3(0.1f, 0, 0), unit(1, 0.01, 0.3), top, "heading out");
     add(vec3(0), vec3(0, -1, 0), top, "heading in or parallel");
     add(vec3(0.2f, 0, 0), unit(-0.5, 0.6, -0.2), slanted, "heading in or parallel");
     add(vec3(0), vec3(1, 0, 0), top, "heading in or parallel");  // parallel: dot(n, d) = 0
@@ -190,9 +198,24 @@ std::vector<FunctionCase> reflectCases() {
     return out;
 }
 
+// Schlick's approximation at the angle on the less dense side: from the
+// dense side (ratio > 1) that is the refracted angle, and past the critical
+// angle all is reflected. c a rounding step outside [0, 1] counts as the end.
 double schlickOf(double c, double ratio) {
+    c = std::clamp(c, 0.0, 1.0);
     double r0 = (1 - ratio) / (1 + ratio);
+    if (ratio > 1) {
+        double sin2 = ratio * ratio * (1 - c * c);
+        if (sin2 >= 1) return 1;
+        c = std::sqrt(1 - sin2);
+    }
     return r0 * r0 + (1 - r0 * r0) * std::pow(1 - c, 5);
+}
+
+// Near the critical angle c' = sqrt(1 - sin^2) magnifies rounding.
+double nearCritical(float c, float ratio) {
+    double sin2 = double(ratio) * ratio * (1 - double(c) * c);
+    return ratio > 1 && sin2 < 1 ? 1 + 0.1 / std::sqrt(1 - sin2) : 1;
 }
 
 std::vector<FunctionCase> schlickCases() {
@@ -201,20 +224,31 @@ std::vector<FunctionCase> schlickCases() {
         FunctionCase k;
         k.in = {c, ratio};
         k.expected = {schlickOf(c, ratio)};
-        k.tolerance = 1e-6;
+        k.tolerance = 1e-6 * nearCritical(c, ratio);
         k.call = format("schlick(%.7g, %.7g)", c, ratio);
         k.group = group;
         out.push_back(std::move(k));
     };
     for (float c : {0.9f, 0.7f, 0.5f, 0.3f, 0.1f}) add(c, 1 / 2.4f, "ordinary angles");
     add(0.6f, 1 / 1.5f, "ordinary angles");
-    add(0.95f, 2.4f, "ordinary angles");  // the same R0 from the dense side, inside its critical angle
+    // Leaving the stone and inside the 0.75 bubble: the angle outside counts.
+    add(0.98f, 2.4f, "from the dense side");
+    add(0.95f, 2.4f, "from the dense side");
+    add(0.9f, 1 / 0.75f, "from the dense side");
+    add(0.6691306f, 1 / 0.75f, "from the dense side");  // 48 degrees: 0.50, not the incident angle's 0.024
+    add(0.5f, 2.4f, "from the dense side");             // past the critical angle: 1
+    add(0.6f, 1 / 0.75f, "from the dense side");
     add(1, 1 / 2.4f, "head-on (c = 1): R0");
     add(1, 1 / 1.33f, "head-on (c = 1): R0");
+    add(1, 2.4f, "head-on (c = 1): R0");
     add(0, 1 / 2.4f, "grazing (c = 0): 1");
     add(0, 1 / 1.5f, "grazing (c = 0): 1");
     add(0.5f, 1, "index 1");
     add(1, 1, "index 1");
+    // dot(n, v) of unit vectors lands a step past the ends.
+    add(1.0000001f, 1 / 2.4f, "c a rounding step outside [0, 1]");
+    add(-1e-7f, 1 / 2.4f, "c a rounding step outside [0, 1]");
+    add(1.0000001f, 2.4f, "c a rounding step outside [0, 1]");
     return out;
 }
 
@@ -239,6 +273,8 @@ std::vector<FunctionCase> mixCases() {
 }
 
 double fresnelOf(double c, double ratio) {
+    if (ratio == 1) return 0;  // no surface, at every angle (the formula is 0 / 0 at grazing)
+    c = std::clamp(c, 0.0, 1.0);
     double sin2 = ratio * ratio * (1 - c * c);
     if (sin2 > 1) return 1;
     double ct = std::sqrt(1 - sin2);
@@ -271,6 +307,10 @@ std::vector<FunctionCase> fresnelCases() {
     add(0.9f, 2.4f, "total internal reflection: 1");
     add(0.5f, 2.4f, "total internal reflection: 1");
     add(0, 2.4f, "total internal reflection: 1");
+    add(0, 1, "index 1: no surface");
+    add(0.5f, 1, "index 1: no surface");
+    add(1.0000001f, 1 / 2.4f, "c a rounding step outside [0, 1]");
+    add(-1e-7f, 1 / 2.4f, "c a rounding step outside [0, 1]");
     return out;
 }
 

@@ -1,5 +1,6 @@
 #include "autograder/reference/diamond_reference.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "autograder/reference/picture_reference.h"
@@ -34,14 +35,24 @@ dvec3 refracted(dvec3 v, dvec3 n, double ratio, bool& doubtful) {
     return k < 0 ? dvec3(0) : up - std::sqrt(k) * n;
 }
 
+// Schlick's approximation at the angle on the less dense side (the
+// refracted one, from the dense side; 1 past the critical angle). c as the
+// shader gets it, dot(n, v), a little below 0 at a coarse silhouette.
 double schlick(double c, double ratio) {
     double r0 = (1 - ratio) / (1 + ratio);
     r0 *= r0;
+    if (ratio > 1) {
+        double sin2 = ratio * ratio * (1 - c * c);
+        if (sin2 >= 1) return 1;
+        c = std::sqrt(1 - sin2);
+    }
     return r0 + (1 - r0) * std::pow(1 - c, 5);
 }
 
-// The exact reflectance for unpolarized light (the Fresnel equations).
+// The exact reflectance for unpolarized light (the Fresnel equations); none
+// at all where there is no surface (ratio 1), at every angle.
 double fresnel(double c, double ratio) {
+    if (ratio == 1) return 0;
     double sin2 = ratio * ratio * (1 - c * c);
     if (sin2 > 1) return 1;
     double ct = std::sqrt(1 - sin2);

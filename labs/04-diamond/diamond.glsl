@@ -55,7 +55,7 @@ float sphereExit(vec3 p, vec3 d) {
 // this plane from inside to outside; d need not be unit.
 // A ray that never crosses it that way (it runs parallel to the plane, or
 // heads in through it) gets -1.0.
-// The answer is never below 0: a p on the plane whose ray heads out leaves
+// A crossing is never below 0: a p on the plane whose ray heads out leaves
 // at once, at 0, even where rounding puts p a hair to either side.
 float planeExit(vec3 p, vec3 d, vec4 plane) {
     // TODO(L4.3): replace this line. -1 leaves through no facet.
@@ -83,6 +83,10 @@ vec3 reflectInside(vec3 d, vec3 n) {
 // Head-on (c = 1) it is the surface's normal-incidence reflectance R0, the
 // same for ratio and 1 / ratio (about 0.17 between air and diamond); at
 // grazing (c = 0) it is 1 for every ratio.
+// From the denser side (ratio > 1) the approximation is taken at the angle
+// on the less dense side, and past the critical angle it is 1.
+// c may lie a rounding step outside [0, 1] (a dot product of unit vectors):
+// the answer is then that of the nearest end, never NaN.
 // With ratio 1 there is no surface to speak of and R0 is 0.
 float schlick(float c, float ratio) {
     // TODO(L4.5): replace this line. No mirror at all.
@@ -108,6 +112,9 @@ vec4 fresnelMix(vec4 stone, vec4 mirror, float reflected) {
 // Head-on (c = 1) it equals Schlick's R0, and at grazing (c = 0) it is 1.
 // Past the critical angle, where no refracted ray exists (total internal
 // reflection), all the light is reflected: 1.
+// With ratio 1 there is no surface: 0 at every angle, grazing included.
+// c may lie a rounding step outside [0, 1]: the answer is then that of the
+// nearest end, never NaN.
 float fresnelExact(float c, float ratio) {
     // TODO(L4.7): replace this line.
     return 0.0;
