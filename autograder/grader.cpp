@@ -172,7 +172,9 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
             started ? std::move(started) : startWorker(lab, plan, shaderDir, next, to, options);
         WorkerPipe& worker = *pipe;
         bool timedOut = false;
-        nlohmann::json e = worker.next(std::min(options.setupSeconds, budgetLeft(options)), timedOut);
+        // Setting up is bounded by processor time in the worker (its
+        // RLIMIT_CPU); the clock here is only the backstop for a hang.
+        nlohmann::json e = worker.next(std::min(kWallBackstop * options.setupSeconds, budgetLeft(options)), timedOut);
         if (e.is_object() && e.contains("compile_error")) {
             // The compiler's message once, on the lab's first test; the others point there.
             if (compileErrorAt.empty()) {
@@ -189,8 +191,16 @@ void gradeShard(const Lab& lab, const TestPlan& plan, const std::string& shaderD
         }
         if (!e.is_object() || !e.contains("ready")) {
             if (timedOut && budgetLeft(options) <= 0) return worker.stop(), outOfBudget();
-            std::string why =
-                timedOut ? "compiling and setting up took longer than " + seconds(options.setupSeconds) : worker.stop();
+            bool outOfTime = false;
+            std::string why = timedOut ? "compiling and setting up took longer than " +
+                                             seconds(kWallBackstop * options.setupSeconds) +
+                                             " by the clock without finishing (the renderer hung?)"
+                                       : worker.stop(&outOfTime);
+            if (outOfTime)
+                why = "compiling and setting up used more than " + seconds(options.setupSeconds) +
+                      " of processor time, before any test ran: a shader far too large once its macros are "
+                      "expanded, or a loop or array too large to compile, does this",
+                timedOut = true;
             if (e.is_object() && e.contains("crash")) why = e["crash"].get<std::string>();
             // One cause for the whole lab, said once in words a student can use.
             if (why.rfind("the renderer crashed", 0) == 0)

@@ -60,6 +60,13 @@ class Worker {
         : lab_(lab), plan_(plan), shaderDir_(shaderDir), fd_(fd), options_(options) {}
 
     [[noreturn]] void run(size_t from, size_t to) {
+        // Setting up (the context, the first compile) gets the processor
+        // time setupSeconds allows, whatever else the machine runs; each
+        // test then gets its own (below).
+        rlimit cpu{};
+        getrlimit(RLIMIT_CPU, &cpu);
+        cpu.rlim_cur = std::min(cpu.rlim_max, rlim_t(std::ceil(processorSeconds() + options_.setupSeconds)) + 1);
+        setrlimit(RLIMIT_CPU, &cpu);
         try {
             preferQuickCompiles();  // one small picture a scene: compiling is the cost
             context_ = createHeadless(parseBackend(options_.backend));
