@@ -104,6 +104,18 @@ std::vector<FunctionCase> lookupCases() {
             c.group = s >= 0 && s <= 1 && tt >= 0 && tt <= 1 ? "inside [0, 1]" : "outside [0, 1] (REPEAT)";
             out.push_back(std::move(c));
         }
+    // The same texture clamped to its edge (sampler 1): the wrap mode, not
+    // the lookup, decides what a coordinate past the edge reads.
+    for (float s : {1.3f, -0.3f, 0.5f})
+        for (float tt : {2.6f, -0.7f}) {
+            FunctionCase c;
+            c.in = {1, glm::vec2(s, tt)};
+            c.expected = {sampling::nearest(t, {s, tt}, 0, {codes::kClampToEdge, codes::kClampToEdge})};
+            c.tolerance = 1e-6;
+            c.call = format("lookupFace(texClampedToEdge, vec2(%g, %g))", s, tt);
+            c.group = "outside [0, 1] (CLAMP_TO_EDGE)";
+            out.push_back(std::move(c));
+        }
     return out;
 }
 

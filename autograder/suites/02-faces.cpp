@@ -20,7 +20,7 @@ FunctionSuite suite(const char* task, const std::string& signature) {
 
 const bool registered = [] {
     FunctionSuite lookup = suite("L2.1", "vec4 lookupFace(sampler2D t, vec2 texCoords)");
-    lookup.samplers = {"code8x8"}, lookup.bind = codes::bindLookupTexture;
+    lookup.samplers = {"code8x8", "code8x8clamped"}, lookup.bind = codes::bindLookupTexture;
     registerFunctionSuite(lookup);
     FunctionSuite upright = suite("L2.2", "vec2 uprightApplied(vec2 st)");
     upright.function = "uprightTextureMatrix", upright.adapter = kUprightApplied;

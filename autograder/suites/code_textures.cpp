@@ -57,11 +57,23 @@ std::shared_ptr<void> bindCodeTextures(Program& probe) {
 }
 
 std::shared_ptr<void> bindLookupTexture(Program& probe) {
+    // The same codes twice: repeated on unit 0, clamped to the edge on unit
+    // 1, so that a lookup which wraps the coordinates itself shows.
+    struct Both {
+        Texture repeated, clamped;
+    };
+    auto both = std::make_shared<Both>();
     Sampler s;
     s.minFilter = s.magFilter = GL_NEAREST;
-    auto t = std::make_shared<Texture>(createTexture(makeTexelCodeLevels(8, 8)[0], ImageRows::AsStored, s));
+    Sampler edge = s;
+    edge.wrapS = edge.wrapT = GL_CLAMP_TO_EDGE;
+    glActiveTexture(GL_TEXTURE1);
+    both->clamped = createTexture(makeTexelCodeLevels(8, 8)[0], ImageRows::AsStored, edge);
+    glActiveTexture(GL_TEXTURE0);
+    both->repeated = createTexture(makeTexelCodeLevels(8, 8)[0], ImageRows::AsStored, s);
     probe.setIfActive("code8x8", 0);
-    return t;
+    probe.setIfActive("code8x8clamped", 1);
+    return both;
 }
 
 std::string describeTexel(const Outputs& out) {
