@@ -107,10 +107,7 @@ std::string seconds(double s) {
 }
 
 TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string& output) {
-    TestResult r;
-    r.lab = lab.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility, r.task = s.task;
-    r.maxScore = s.points, r.verdict = v, r.summary = output;
-    return r;
+    return resultOf(lab.id, s, v, output);
 }
 
 // A worker for the lab's tests [next, to), forked from this process once
@@ -273,43 +270,6 @@ void forEachText(TestResult& t, F f) {
     for (FailingGroup& g : t.groups) f(g.simplest), f(g.worst);
 }
 
-// A lab that runs another lab's student file (lab 4's images call the lab 3
-// functions): an image that fails with no root in its own lab points at the
-// earliest failing function test of the borrowed lab, where that lab was
-// graded too; where it was not, a note says to grade it.
-void pointAtBorrowedLabs(const std::vector<const Lab*>& labs, GradeResult& result) {
-    for (const Lab* lab : labs)
-        for (const std::string& file : lab->borrowedFiles) {
-            const std::string other = file.substr(0, file.find('/'));
-            const TestResult* root = nullptr;
-            bool graded = false;
-            for (const TestResult& t : result.tests) {
-                if (t.lab != other) continue;
-                graded = true;
-                if (t.kind == "function" && t.verdict == Verdict::Fail && t.rootTask.empty() &&
-                    (!root || taskBefore(t.task, root->task)))
-                    root = &t;
-            }
-            bool unexplained = false;
-            for (TestResult& t : result.tests) {
-                if (t.lab != lab->id || t.kind == "function" || t.verdict != Verdict::Fail || !t.rootTask.empty())
-                    continue;
-                unexplained = true;
-                if (!root) continue;
-                // Its general hint is about this lab's own functions, which pass.
-                std::vector<Hint> kept;
-                for (const Hint& h : t.hints)
-                    if (h.kind == "mistake") kept.push_back(h);
-                t.hints = kept;
-                t.rootLab = other, t.rootFunction = root->name, t.rootTask = root->task;
-            }
-            if (unexplained && !graded)
-                result.notes.push_back(lab->id + "'s images also run your " + other + " functions (" + file +
-                                       "), which this run did not grade: where " + lab->id +
-                                       "'s function tests pass and its images fail, grade --lab " + other + " too");
-        }
-}
-
 }  // namespace
 
 double timeLimitOf(const TestSpec& test, const GradeOptions& options) {
@@ -351,6 +311,14 @@ double GradeResult::maxScore() const {
     double s = 0;
     for (const auto& t : tests) s += t.maxScore;
     return s;
+}
+
+TestResult resultOf(const std::string& lab, const TestSpec& s, Verdict v, const std::string& summary) {
+    TestResult r;
+    r.lab = lab, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility, r.task = s.task;
+    r.maxScore = s.points, r.verdict = v, r.summary = summary;
+    r.score = v == Verdict::Pass ? s.points : 0;
+    return r;
 }
 
 bool TestResult::named(const std::string& mistake) const {

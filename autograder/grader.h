@@ -96,6 +96,10 @@ struct TestResult {
     bool named(const std::string& mistake) const;
 };
 
+// A result of `test` in lab `lab` with this verdict and summary: full
+// points for a pass, none otherwise (a function test sets its own).
+TestResult resultOf(const std::string& lab, const TestSpec& test, Verdict v, const std::string& summary);
+
 struct GradeOptions {
     std::string backend = "auto";
     std::string reportDir;          // images for the HTML report, when set

@@ -31,6 +31,17 @@ std::set<std::string> reachable(const CallsByName& calls, const std::string& fro
     return seen;
 }
 
+// `t` fails because of this function's own failing test. The general hints
+// are about t's own mistakes; the root's test speaks for it now. A named
+// mistake stays.
+static void pointAt(TestResult& t, const std::string& lab, const std::string& task, const std::string& function) {
+    t.rootLab = lab, t.rootTask = task, t.rootFunction = function;
+    std::vector<Hint> specific;
+    for (const Hint& h : t.hints)
+        if (h.kind == "mistake") specific.push_back(h);
+    t.hints = specific;
+}
+
 bool taskBefore(const std::string& a, const std::string& b) {
     auto key = [](const std::string& id) {
         int lab = 1000, n = 1000;
@@ -116,14 +127,37 @@ void explainFailures(const TestPlan& plan, std::vector<TestResult>& tests, const
             if (deepest && (root.empty() || taskBefore(c, root))) root = c;
         }
         if (root.empty()) continue;
-        t.rootLab = t.lab, t.rootTask = root, t.rootFunction = byTask[root].function;
-        // The general hints are about this test's own mistakes; the root's
-        // test speaks for it now. A named mistake of the root stays.
-        std::vector<Hint> specific;
-        for (const Hint& h : t.hints)
-            if (h.kind == "mistake") specific.push_back(h);
-        t.hints = specific;
+        pointAt(t, t.lab, root, byTask[root].function);
     }
+}
+
+void pointAtBorrowedLabs(const std::vector<const Lab*>& labs, GradeResult& result) {
+    for (const Lab* lab : labs)
+        for (const std::string& file : lab->borrowedFiles) {
+            const std::string other = file.substr(0, file.find('/'));
+            const TestResult* root = nullptr;
+            bool graded = false;
+            for (const TestResult& t : result.tests) {
+                if (t.lab != other) continue;
+                graded = true;
+                if (t.kind == "function" && t.verdict == Verdict::Fail && t.rootTask.empty() &&
+                    (!root || taskBefore(t.task, root->task)))
+                    root = &t;
+            }
+            bool unexplained = false;
+            for (TestResult& t : result.tests) {
+                if (t.lab != lab->id || t.kind == "function" || t.verdict != Verdict::Fail || !t.rootTask.empty())
+                    continue;
+                unexplained = true;
+                if (!root) continue;
+                // Its general hint is about this lab's own functions, which pass.
+                pointAt(t, other, root->task, root->name);
+            }
+            if (unexplained && !graded)
+                result.notes.push_back(lab->id + "'s images also run your " + other + " functions (" + file +
+                                       "), which this run did not grade: where " + lab->id +
+                                       "'s function tests pass and its images fail, grade --lab " + other + " too");
+        }
 }
 
 }  // namespace texmap

@@ -12,6 +12,7 @@
 
 #include "autograder/grader.h"
 #include "autograder/plan.h"
+#include "framework/lab.h"
 #include "framework/program.h"
 
 namespace texmap {
@@ -28,6 +29,12 @@ std::set<std::string> reachable(const CallsByName& calls, const std::string& fro
 
 // `tests` are the lab's results, one per entry of `plan.tests` in order.
 void explainFailures(const TestPlan& plan, std::vector<TestResult>& tests, const CallsByName& calls);
+
+// A lab that runs another lab's student file (lab 4's images call the lab 3
+// functions): an image that fails with no root in its own lab points at the
+// earliest failing function test of the borrowed lab, where that lab was
+// graded too; where it was not, a note says to grade it.
+void pointAtBorrowedLabs(const std::vector<const Lab*>& labs, GradeResult& result);
 
 // "L1.3" before "L1.10"; any other id after every task.
 bool taskBefore(const std::string& a, const std::string& b);

@@ -259,11 +259,7 @@ class Worker {
     }
 
     TestResult result(const TestSpec& s, Verdict v, const std::string& output) const {
-        TestResult r;
-        r.lab = lab_.id, r.id = s.id(), r.kind = s.kind, r.name = s.name, r.visibility = s.visibility;
-        r.task = s.task, r.maxScore = s.points, r.verdict = v, r.summary = output;
-        r.score = v == Verdict::Pass ? s.points : 0;
-        return r;
+        return resultOf(lab_.id, s, v, output);
     }
 
     TestResult imageTest(const TestSpec& s) {
