@@ -90,6 +90,7 @@ nlohmann::json recordVisibleCases(const FunctionSuite& suite, size_t perGroup) {
                             {"call", c.call},
                             {"group", c.group}};
         for (const std::vector<Value>& other : c.alsoRight) j["also_right"].push_back(values(other));
+        if (!c.componentTolerance.empty()) j["component_tolerance"] = c.componentTolerance;
         cases.push_back(j);
     }
     return {{"function", suite.name()}, {"all", all.size()}, {"cases", cases}};
@@ -123,6 +124,8 @@ static std::vector<FunctionCase> casesOf(const std::string& lab, const std::stri
         for (const nlohmann::json& other : j.value("also_right", nlohmann::json::array()))
             c.alsoRight.push_back(values(other));
         c.tolerance = j.at("tolerance").get<double>();
+        if (j.contains("component_tolerance"))
+            c.componentTolerance = j["component_tolerance"].get<std::vector<double>>();
         c.call = j.at("call").get<std::string>(), c.group = j.at("group").get<std::string>();
         out.push_back(std::move(c));
     }
@@ -230,17 +233,28 @@ long FunctionCheck::firstWrong() const {
     return it == caseWrong.end() ? -1 : long(it - caseWrong.begin());
 }
 
-// The largest difference of a case's outputs from what it expects; NaN and
-// an infinity not expected count as infinitely far.
-static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods, bool& finite) {
+// How far one output is from what it expects; an angle-like output (period
+// p > 0) is compared the short way round and must lie in [0, p).
+static double componentError(double got, double want, double period) {
+    if (got == want) return 0;  // also an infinity the contract asks for
+    double d = std::fabs(got - want);
+    if (period > 0)
+        d = got < 0 || got >= period ? INFINITY : std::min(std::fmod(d, period), period - std::fmod(d, period));
+    return d;
+}
+
+// The largest difference of a case's outputs from what it expects, each
+// first divided by its own tolerance where the case has one per output
+// (`scale`, empty: none); NaN and an infinity not expected count as
+// infinitely far.
+static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods, bool& finite,
+                        const std::vector<double>& scale = {}) {
     double worst = 0;
     finite = true;
     for (size_t k = 0; k < want.size() && k < got.size(); ++k) {
-        if (got[k] == want[k]) continue;  // also an infinity the contract asks for
-        if (!std::isfinite(got[k])) finite = false;
-        double d = std::fabs(got[k] - want[k]), p = k < periods.size() ? periods[k] : 0;
-        if (p > 0) d = got[k] < 0 || got[k] >= p ? INFINITY : std::min(std::fmod(d, p), p - std::fmod(d, p));
-        worst = std::max(worst, d);
+        if (got[k] != want[k] && !std::isfinite(got[k])) finite = false;
+        double d = componentError(got[k], want[k], k < periods.size() ? periods[k] : 0);
+        worst = std::max(worst, k < scale.size() ? d / scale[k] : d);
     }
     return finite ? worst : INFINITY;
 }
@@ -251,6 +265,7 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
     check.total = long(cases.size());
     check.caseWrong.assign(cases.size(), false);
     check.caseError.assign(cases.size(), 0);
+    check.caseUsed.assign(cases.size(), 0);
     for (size_t i = 0; i < cases.size(); ++i) {
         bool finite;
         double error = caseError(outputs[i], suite.flatten(cases[i].expected), suite.periods, finite);
@@ -262,7 +277,22 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
         check.caseError[i] = error;
         if (!finite) check.nonFinite++;
         check.maxError = std::max(check.maxError, error);
-        if (!(error <= tolerance + cases[i].tolerance)) check.caseWrong[i] = true, check.wrong++;
+        double allowed = tolerance + cases[i].tolerance;
+        check.caseUsed[i] = error == 0 ? 0 : error / allowed;
+        if (!(error <= allowed)) check.caseWrong[i] = true;
+        // Outputs of their own sizes: each within the plan's tolerance plus its own.
+        const std::vector<double>& own = cases[i].componentTolerance;
+        if (!own.empty()) {
+            std::vector<double> scale(own.size());
+            for (size_t k = 0; k < own.size(); ++k) scale[k] = tolerance + own[k];
+            double relative = caseError(outputs[i], suite.flatten(cases[i].expected), suite.periods, finite, scale);
+            for (const std::vector<Value>& other : cases[i].alsoRight)
+                relative =
+                    std::min(relative, caseError(outputs[i], suite.flatten(other), suite.periods, finite, scale));
+            check.caseUsed[i] = relative;
+            check.caseWrong[i] = !(relative <= 1);
+        }
+        if (check.caseWrong[i]) check.wrong++;
     }
     return check;
 }

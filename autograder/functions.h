@@ -28,8 +28,12 @@ struct FunctionCase {
     // angle itself) where a right form may round to either side of it.
     std::vector<std::vector<Value>> alsoRight;
     double tolerance = 0;  // added to the plan's tolerance: float rounding this case allows
-    std::string call;      // the call as a student would write it, for messages
-    std::string group;     // what the case exercises, e.g. "negative i"
+    // Where set, one tolerance per flattened output in place of `tolerance`
+    // (which is then their largest): outputs of very different sizes, each
+    // judged by its own rounding (autograder/reference/rounding.h).
+    std::vector<double> componentTolerance;
+    std::string call;   // the call as a student would write it, for messages
+    std::string group;  // what the case exercises, e.g. "negative i"
 };
 
 // Outputs of one case, flattened in the order of Signature::outputs().
@@ -43,6 +47,15 @@ struct OutputCheck {
     std::string broken;  // "your r is not unit length", as the report says it
     std::string kept;    // said when every clearly wrong answer keeps it ("": nothing)
     std::function<bool(const std::vector<Value>& in, const std::vector<double>& out)> holds;
+};
+
+// A property of a case's inputs (the ray meets the picture from its front,
+// the mode is MIRRORED_REPEAT). Where a group's wrong cases all have it and
+// its cases without it are all right, the report says so: which cases fail
+// says which idea to look at.
+struct CaseCondition {
+    std::string says;  // "the ray meets the picture from the side its normal points to (r'_z < 0)"
+    std::function<bool(const std::vector<Value>& in)> holds;
 };
 
 struct FunctionSuite {
@@ -69,6 +82,7 @@ struct FunctionSuite {
     // its components are not one vector's x, y and z.
     bool packed = false;
     std::vector<OutputCheck> checks;
+    std::vector<CaseCondition> conditions;
 
     Signature parsed;  // filled in by registerFunctionSuite
     const std::string& name() const { return function.empty() ? parsed.name : function; }
@@ -110,6 +124,7 @@ struct FunctionCheck {
     double maxError = 0;            // over all cases, NaN counted as infinite
     std::vector<bool> caseWrong;    // per case
     std::vector<double> caseError;  // per case: the largest difference, infinite for NaN
+    std::vector<double> caseUsed;   // per case: the share of its tolerance used (over 1: wrong)
     long firstWrong() const;        // -1 when none
 };
 FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,

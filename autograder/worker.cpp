@@ -38,6 +38,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The largest share of its tolerance a case of `group` used ("": every
+// case): how much room the solution leaves, read from grade --solution.
+double toleranceUsed(const FunctionCheck& check, const std::vector<FunctionCase>& cases, const std::string& group) {
+    double used = 0;
+    for (size_t i = 0; i < cases.size(); ++i)
+        if (group.empty() || cases[i].group == group) used = std::max(used, check.caseUsed[i]);
+    return std::isfinite(used) ? used : -1.0;
+}
+
 Sampler nearestSampler() {
     Sampler s;
     s.minFilter = s.magFilter = GL_NEAREST;
@@ -390,6 +399,15 @@ class Worker {
                 format(" (the visible cases: the course's grader also runs %ld more, from the same groups)", more);
             r.metrics["cases_not_here"] = more;
         }
+        nlohmann::json groups = nlohmann::json::array();
+        for (const GroupResult& g : score.groups)
+            groups.push_back({{"name", g.name},
+                              {"cases", g.total},
+                              {"wrong", g.wrong},
+                              {"share", g.share},
+                              {"earned", g.earned},
+                              {"tolerance_used", toleranceUsed(check, cases, s.groups.empty() ? "" : g.name)}});
+        r.metrics["groups"] = groups;
         if (!check.wrong) return r;
         // The most specific first: every known mistake whose recorded outputs
         // these are (two mistakes can move every point alike, a transposed
@@ -400,10 +418,7 @@ class Worker {
                 continue;
             nameMistake(r, name);
         }
-        nlohmann::json groups = nlohmann::json::array();
         for (const GroupResult& g : score.groups) {
-            groups.push_back(
-                {{"name", g.name}, {"cases", g.total}, {"wrong", g.wrong}, {"share", g.share}, {"earned", g.earned}});
             if (!g.wrong) continue;
             FailingGroup f{g.name,
                            g.wrong,
@@ -422,7 +437,6 @@ class Worker {
             if (!pattern.empty()) r.hints.push_back(levelOneHint("outputs", pattern, g.name));
             if (!g.hint.empty()) r.hints.push_back(levelOneHint("group", g.hint, g.name));
         }
-        r.metrics["groups"] = groups;
         if (check.nonFinite)
             r.details.push_back(std::to_string(check.nonFinite) + (check.nonFinite == 1
                                                                        ? " result was NaN or infinite"

@@ -2,9 +2,12 @@
 // 1.3 in double precision, from the float inputs the GPU receives: T R S and
 // its inverse built from the parts, r = 2 (n . v) n - v, s = -p'_z / r'_z,
 // and the GL bilinear rule for the picture lookup.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "autograder/functions.h"
+#include "autograder/reference/rounding.h"
 #include "autograder/reference/sampling.h"
 #include "framework/error.h"
 
@@ -45,6 +48,21 @@ struct Hung {
     // R is orthonormal only to float rounding: the true inverse of the
     // matrix the inputs describe, not of the ideal rotation, is expected.
     dmat4 world2picture() const { return glm::inverse(picture2world()); }
+    // How large the terms are that make each entry of the matrix, built
+    // from the parts: the normal's entries are differences of products of
+    // unit components (up to 1 each, however small the difference), and
+    // world2picture's shift is a dot product with o.
+    dmat4 termSizes(bool toWorld) const {
+        dvec3 x = glm::abs(dvec3(ux)), y = glm::abs(dvec3(uy)), p = glm::abs(dvec3(o)), one(1);
+        dmat4 m(0.0);
+        if (toWorld) {
+            m[0] = dvec4(x * double(w), 0), m[1] = dvec4(y * double(h), 0), m[2] = dvec4(one, 0), m[3] = dvec4(p, 1);
+            return m;
+        }
+        for (int j = 0; j < 3; ++j) m[j] = dvec4(x[j] / w, y[j] / h, 1, 0);
+        m[3] = dvec4(glm::dot(x, p) / w, glm::dot(y, p) / h, p.x + p.y + p.z, 1);
+        return m;
+    }
     std::string args() const {
         return format("vec3(%.7g, %.7g, %.7g), vec3(%.7g, %.7g, %.7g), vec3(%.7g, %.7g, %.7g), %.7g, %.7g", o.x, o.y,
                       o.z, ux.x, ux.y, ux.z, uy.x, uy.y, uy.z, w, h);
@@ -110,11 +128,17 @@ std::vector<FunctionCase> matrixCases(bool toWorld) {
             FunctionCase c;
             c.in = {p.o, p.ux, p.uy, p.w, p.h, t};
             c.expected = {want};
-            // Float rounding of each product and sum: relative to the
-            // largest term that enters, which 1/w makes large for tiny w.
-            double terms = 0;
-            for (int col = 0; col < 4; ++col) terms = std::max(terms, maxAbs(m[col]) * std::fabs(double(t[col])));
-            c.tolerance = 1e-6 * std::max(1.0, terms);
+            // Each output by its own size: the sum of its four products,
+            // each entry rounded from the parts (1/w, R^T, the shift: up to 4
+            // roundings) and then multiplied and added (4 more). A tiny x
+            // beside a huge y must keep its own digits.
+            dmat4 sizes = p.termSizes(toWorld);
+            for (int k = 0; k < 4; ++k) {
+                double terms = 0;
+                for (int col = 0; col < 4; ++col) terms += sizes[col][k] * std::fabs(double(t[col]));
+                c.componentTolerance.push_back(roundingBound(8, terms));
+            }
+            c.tolerance = *std::max_element(c.componentTolerance.begin(), c.componentTolerance.end());
             c.call =
                 format("%s(%s) * %s", toWorld ? "picture2world" : "world2picture", p.args().c_str(), show(t).c_str());
             if (toWorld)
@@ -146,7 +170,7 @@ std::vector<FunctionCase> model2pictureCases() {
                 FunctionCase c;
                 c.in = {w2p, m2w, t};
                 c.expected = {m * dvec4(t)};
-                c.tolerance = 2e-6 * std::max(1.0, maxAbs(dmat4(w2p)[0]) + maxAbs(dmat4(w2p)[3])) * 4;
+                c.tolerance = 2 * kBuiltin * std::max(1.0, maxAbs(dmat4(w2p)[0]) + maxAbs(dmat4(w2p)[3])) * 4;
                 c.call = format(
                     "model2picture(world2picture, model2world) * %s, world2picture of picture %d and "
                     "model2world number %d",
@@ -172,7 +196,7 @@ std::vector<FunctionCase> normalCases() {
         c.in = {n};
         dvec3 d(n);
         c.expected = {glm::length(d) > 0 ? d / glm::length(d) : dvec3(0)};
-        c.tolerance = 1e-6;
+        c.tolerance = kBuiltin;
         c.call = "surfaceNormal(" + show(n) + ")";
         double size = glm::length(d);
         c.group = n == vec3(0)                  ? "the zero vector"
@@ -206,18 +230,19 @@ std::vector<FunctionCase> towardsCases() {
         c.in = {c0.p, c0.q};
         dvec3 d = dvec3(c0.q) - dvec3(c0.p);
         c.expected = {glm::length(d) > 0 ? d / glm::length(d) : dvec3(0)};
-        // q - p rounds once in float, per component, by at most half an ulp
-        // of the larger, except where it is exact (Sterbenz: q and p within a
+        // q - p rounds once in float, per component, by at most u of the
+        // larger, except where it is exact (Sterbenz: q and p within a
         // factor 2 of each other, or one of them 0); then the direction
-        // moves by that over |q - p|, on top of normalize's own 1e-6.
+        // moves by that over |q - p| (the condition number), on top of
+        // normalize's own kBuiltin.
         double rounding = 0;
         for (int k = 0; k < 3; ++k) {
             double a = c0.p[k], b = c0.q[k];
             bool exact =
                 a == 0 || b == 0 || (a * b > 0 && std::fabs(b) / 2 <= std::fabs(a) && std::fabs(a) <= 2 * std::fabs(b));
-            if (!exact) rounding += std::pow(std::ldexp(std::max(std::fabs(a), std::fabs(b)), -24), 2);
+            if (!exact) rounding += std::pow(roundingBound(1, std::max(std::fabs(a), std::fabs(b))), 2);
         }
-        c.tolerance = 1e-6 + std::sqrt(rounding) / std::max(glm::length(d), 1e-30);
+        c.tolerance = kBuiltin + std::sqrt(rounding) / std::max(glm::length(d), 1e-30);
         if (glm::length(d) == 0) c.tolerance = 0;
         c.call = "unitTowards(" + show(c0.p) + ", " + show(c0.q) + ")";
         c.group = c0.group;
@@ -238,8 +263,13 @@ std::vector<FunctionCase> specularCases() {
         FunctionCase c;
         c.in = {nf, lf, vf, alpha};
         c.expected = {want};
-        // Each dot product rounds: pow amplifies a relative error by alpha.
-        c.tolerance = 1e-6 + 1e-6 * double(alpha) * want;
+        // r_l and its dot with v: 8 roundings of terms up to 2, which pow
+        // amplifies by alpha / (r_l . v) relative; pow itself, as exp2 of
+        // alpha log2(x), adds (3 + 2 |log2 of the result|) u relative (the
+        // bound GLSL 4 sets for exp2 and log2; 3.30 sets none).
+        double pows = want > 0 ? roundingBound(3 + 2 * std::fabs(std::log2(want)), want) : 0;
+        double amplified = want > 0 ? double(alpha) * want * roundingBound(8, 2) / rv : 0;
+        c.tolerance = kBuiltin + pows + amplified;
         c.call = "specular(" + show(nf) + ", " + show(lf) + ", " + show(vf) + format(", %g)", alpha);
         c.group = nl <= 0 ? "light behind the surface" : rv < 0 ? "dot(r_l, v) < 0" : "lit side";
         out.push_back(std::move(c));
@@ -269,7 +299,7 @@ std::vector<FunctionCase> reflectCases() {
         FunctionCase c;
         c.in = {nf, vf};
         c.expected = {2 * glm::dot(N, V) * N - V};
-        c.tolerance = 1e-6;
+        c.tolerance = kBuiltin;
         c.call = "reflectEye(" + show(nf) + ", " + show(vf) + ")";
         c.group = group;
         out.push_back(std::move(c));
@@ -349,6 +379,13 @@ std::vector<FunctionCase> intersectCases() {
     // Nearly parallel and still a hit: |r'_z| far below any epsilon a guard might pick.
     add({0.1f, 0.5f, 5e-4f}, {1e-4f, 0, -1e-6f}, id, idName, "parallel and nearly parallel");  // s = 500
     add({0.2f, 0.5f, 1e-6f}, {1, 0, -2e-6f}, id, idName, "parallel and nearly parallel");      // s = 0.5
+    // A ray broken further up (an infinite or NaN component): a miss, never NaN.
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    add({0.5f, 0.5f, inf}, {0, 0, -1}, id, idName, "broken rays");
+    add({0.5f, 0.5f, 1}, {inf, 0, -1}, id, idName, "broken rays");
+    add({nan, 0.5f, 1}, {0, 0, -1}, id, idName, "broken rays");
+    add({0.5f, 0.5f, 1}, {0, nan, -1}, id, idName, "broken rays");
+    add({0.5f, 0.5f, 1}, {0, 0, nan}, id, idName, "broken rays");
     // On the border and the corners: values exact in float, so a hit on the edge is a hit.
     add({1, 0.5f, 1}, {0, 0, -1}, id, idName, "on the border and corners");
     add({0, 0.5f, 2}, {0, 0, -0.5f}, id, idName, "on the border and corners");

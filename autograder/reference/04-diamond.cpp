@@ -7,6 +7,7 @@
 
 #include "autograder/functions.h"
 #include "autograder/reference/diamond_reference.h"
+#include "autograder/reference/rounding.h"
 #include "framework/error.h"
 
 namespace texmap {
@@ -48,7 +49,7 @@ std::vector<FunctionCase> refractCases() {
         // sqrt(k) magnifies that of k by 1 / (2 sqrt(k)).
         // Forms that start from dot(v, n) (the cosine form) also carry |v|^2's
         // rounding, times ratio^2 / (2 sqrt(k)).
-        c.tolerance = 2e-6 * std::max(1.0, double(ratio)) * (1 + (k > 0 ? 0.05 / std::sqrt(k) : 0)) +
+        c.tolerance = 2 * kBuiltin * std::max(1.0, double(ratio)) * (1 + (k > 0 ? 0.05 / std::sqrt(k) : 0)) +
                       (k > 0 ? 2e-7 * double(ratio) * double(ratio) / std::sqrt(k) : 0);
         c.call = "refractLecture(" + show(v) + ", " + show(n) + format(", %.7g)", ratio);
         c.group = group;
@@ -120,7 +121,7 @@ std::vector<FunctionCase> sphereCases() {
         c0.expected = {want};
         // The inputs' own rounding moves the root by about 1e-7 relative,
         // more where the line nearly grazes (the root's slope is 1/sqrt(disc)).
-        c0.tolerance = want < 0 ? 0 : 2e-6 * std::max(1.0, want) + 2e-7 / std::sqrt(std::max(disc / a, 1e-10));
+        c0.tolerance = want < 0 ? 0 : 2 * kBuiltin * std::max(1.0, want) + 2e-7 / std::sqrt(std::max(disc / a, 1e-10));
         c0.call = "sphereExit(" + show(p) + ", " + show(d) + ")";
         c0.group = group;
         out.push_back(std::move(c0));
@@ -166,7 +167,7 @@ std::vector<FunctionCase> planeCases() {
         FunctionCase c;
         c.in = {p, d, plane};
         c.expected = {want};
-        c.tolerance = want < 0 ? 0 : 2e-6 * std::max(1.0, want) * std::max(1.0, 1 / towards);
+        c.tolerance = want < 0 ? 0 : 2 * kBuiltin * std::max(1.0, want) * std::max(1.0, 1 / towards);
         c.call = "planeExit(" + show(p) + ", " + show(d) +
                  format(", vec4(%.7g, %.7g, %.7g, %.7g))", plane.x, plane.y, plane.z, plane.w);
         c.group = group;
@@ -200,7 +201,7 @@ std::vector<FunctionCase> reflectCases() {
         FunctionCase c;
         c.in = {d, n};
         c.expected = {D - 2 * glm::dot(D, N) * N};
-        c.tolerance = 1e-6;
+        c.tolerance = kBuiltin;
         c.call = "reflectInside(" + show(d) + ", " + show(n) + ")";
         c.group = group;
         out.push_back(std::move(c));
@@ -240,7 +241,7 @@ std::vector<FunctionCase> schlickCases() {
         FunctionCase k;
         k.in = {c, ratio};
         k.expected = {schlickOf(c, ratio)};
-        k.tolerance = 1e-6 * nearCritical(c, ratio);
+        k.tolerance = kBuiltin * nearCritical(c, ratio);
         k.call = format("schlick(%.7g, %.7g)", c, ratio);
         k.group = group;
         out.push_back(std::move(k));
@@ -274,7 +275,7 @@ std::vector<FunctionCase> mixCases() {
         FunctionCase c;
         c.in = {stone, mirror, r};
         c.expected = {glm::dvec4(stone) * (1.0 - r) + glm::dvec4(mirror) * double(r)};
-        c.tolerance = 1e-6;
+        c.tolerance = kBuiltin;
         c.call = format("fresnelMix(vec4(%g, %g, %g, %g), vec4(%g, %g, %g, %g), %g)", stone.x, stone.y, stone.z,
                         stone.w, mirror.x, mirror.y, mirror.z, mirror.w, r);
         c.group = group;
@@ -306,7 +307,7 @@ std::vector<FunctionCase> fresnelCases() {
         k.expected = {fresnelOf(c, ratio)};
         // Near the critical angle c' = sqrt(1 - sin^2) magnifies rounding.
         double sin2 = double(ratio) * ratio * (1 - double(c) * c);
-        k.tolerance = 1e-6 * (sin2 < 1 ? 1 + 0.1 / std::sqrt(1 - sin2) : 1);
+        k.tolerance = kBuiltin * (sin2 < 1 ? 1 + 0.1 / std::sqrt(1 - sin2) : 1);
         k.call = format("fresnelExact(%.7g, %.7g)", c, ratio);
         k.group = group;
         out.push_back(std::move(k));

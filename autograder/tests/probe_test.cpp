@@ -158,5 +158,25 @@ TEST(Probe, ACaseWithTwoRightAnswersAcceptsEitherAndNothingElse) {
     EXPECT_EQ(caseLine(s, cases[2], out[2]), "f(1) returned (-1, 0, 0.5), expected (-1, 0, 0) or (0, 0, 0)");
 }
 
+// Outputs of very different sizes, each judged by its own tolerance: x near
+// 1e-4 off by 1% is wrong although y near 1e4 may move by far more.
+TEST(Probe, EachOutputWithItsOwnToleranceIsJudgedByItsOwnSize) {
+    FunctionSuite s;
+    s.signature = "vec2 f(float x)";
+    s.parsed = parseSignature(s.signature);
+    FunctionCase c;
+    c.in = {1.0f};
+    c.expected = {glm::dvec2(3e-4, 2e4)};
+    c.componentTolerance = {1e-10, 1e-2};
+    c.tolerance = 1e-2;
+    c.call = "f(1)";
+    std::vector<FunctionCase> cases = {c, c, c};
+    std::vector<Outputs> out = {{3e-4 + 5e-11, 2e4 + 5e-3}, {3e-4 + 3e-6, 2e4}, {3e-4, 2e4 + 2e-2}};
+    FunctionCheck check = checkOutputs(s, cases, out, 0);
+    EXPECT_EQ(check.caseWrong, (std::vector<bool>{false, true, true}));
+    EXPECT_NEAR(check.caseUsed[0], 0.5, 1e-3);
+    EXPECT_GT(check.caseUsed[1], 1);
+}
+
 }  // namespace
 }  // namespace texmap

@@ -113,7 +113,8 @@ vec3 reflectEye(vec3 n, vec3 v) {
 // extension (s < 0) meets the plane, and when it runs parallel to the plane,
 // beside it or in it. A nearly parallel ray meets the plane very far away,
 // where s may overflow to infinity: the answer must still be a miss or a hit
-// inside the square, never NaN.
+// inside the square, never NaN. A ray broken further up, with an infinite or
+// NaN component in p or r, misses.
 float intersectPicture(vec3 p, vec3 r, mat4 model2picture, out vec2 xy) {
     // TODO(L3.8): replace these lines. Every ray "hits" the picture's centre.
     xy = vec2(0.5);
