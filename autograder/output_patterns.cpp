@@ -180,11 +180,28 @@ std::string checkedPattern(const FunctionSuite& suite, const std::vector<Answer>
     return "";
 }
 
-}  // namespace
+// The first condition that holds for every wrong case of `group` and for
+// some, not all, of its cases, those without it all being right.
+std::string conditionPattern(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
+                             const std::vector<bool>& wrong, const std::string& group) {
+    for (const CaseCondition& condition : suite.conditions) {
+        size_t inGroup = 0, with = 0, wrongWith = 0, wrongWithout = 0;
+        for (size_t i = 0; i < cases.size(); ++i) {
+            if (!group.empty() && cases[i].group != group) continue;
+            bool holds = condition.holds(cases[i].in);
+            ++inGroup, with += holds;
+            if (wrong[i]) ++(holds ? wrongWith : wrongWithout);
+        }
+        if (wrongWith && !wrongWithout && with < inGroup)
+            return "Every wrong case here is one where " + condition.says + "; the cases here without that are right.";
+    }
+    return "";
+}
 
-std::string outputPattern(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
-                          const std::vector<Outputs>& outputs, const std::vector<bool>& wrong, const std::string& group,
-                          double tolerance) {
+// What the wrong answers themselves share.
+std::string answersPattern(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
+                           const std::vector<Outputs>& outputs, const std::vector<bool>& wrong,
+                           const std::string& group, double tolerance) {
     std::vector<GlslType> types = suite.parsed.outputs();
     for (GlslType t : types)
         if (t == GlslType::Bool || t == GlslType::Sampler2D) return "";
@@ -257,6 +274,16 @@ std::string outputPattern(const FunctionSuite& suite, const std::vector<Function
         if (!p.empty()) return p;
     }
     return checkedPattern(suite, answers, total, true);
+}
+
+}  // namespace
+
+std::string outputPattern(const FunctionSuite& suite, const std::vector<FunctionCase>& cases,
+                          const std::vector<Outputs>& outputs, const std::vector<bool>& wrong, const std::string& group,
+                          double tolerance) {
+    std::string which = conditionPattern(suite, cases, wrong, group);
+    std::string what = answersPattern(suite, cases, outputs, wrong, group, tolerance);
+    return which.empty() || what.empty() ? which + what : which + " " + what;
 }
 
 }  // namespace texmap

@@ -2,6 +2,8 @@
 // signature and the texel-code textures its sampler input reads. Their cases
 // and expected values are the references' (autograder/reference/), or, in a
 // student copy, the visible cases export-student recorded.
+#include <utility>
+
 #include "autograder/functions.h"
 #include "autograder/suites/code_textures.h"
 
@@ -26,6 +28,11 @@ const bool registered = [] {
                     [](const std::vector<Value>& in, const std::vector<double>& out) {
                         return out[0] >= 0 && out[0] < in[1].v[0];
                     }}};
+    for (auto [mode, name] : {std::pair{0x2901, "REPEAT"}, std::pair{0x8370, "MIRRORED_REPEAT"},
+                              std::pair{0x812F, "CLAMP_TO_EDGE"}, std::pair{0x812D, "CLAMP_TO_BORDER"}})
+        wrap.conditions.push_back({std::string("the mode is ") + name,
+                                   [mode = mode](const std::vector<Value>& in) { return in[2].v[0] == mode; }});
+    wrap.conditions.push_back({"i is negative", [](const std::vector<Value>& in) { return in[0].v[0] < 0; }});
     registerFunctionSuite(wrap);
     FunctionSuite nearest = samplerSuite(suite("L1.2", "vec4 sampleNearest" + args));
     nearest.show = codes::describeTexel;  // one texel: say which (blends read better as plain vec4s)

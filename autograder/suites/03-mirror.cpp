@@ -95,6 +95,12 @@ glm::dvec4 hitInPicture(const std::vector<Value>& in, const std::vector<double>&
         for (int r = 0; r < 4; ++r) toPicture[c][r] = in[2].v[size_t(4 * c + r)];
     return toPicture * glm::dvec4(vec3Of(in[0]) + out[0] * vec3Of(in[1]), 1);
 }
+// r'_z: how the ray runs along the picture's normal, in picture space.
+double towardsNormal(const std::vector<Value>& in) {
+    double z = 0;
+    for (int c = 0; c < 3; ++c) z += in[2].v[size_t(4 * c + 2)] * in[1].v[size_t(c)];
+    return z;
+}
 double pictureScale(const std::vector<Value>& in, const std::vector<double>& out) {
     glm::dvec4 q = hitInPicture(in, out);
     return std::max({1.0, std::abs(q.x), std::abs(q.y), std::abs(out[0])});
@@ -121,14 +127,26 @@ const bool registered = [] {
         registerFunctionSuite(*s);
     }
     FunctionSuite normal = suite("L3.4", "vec3 surfaceNormal(vec3 n)");
-    normal.checks = {{"your answer does not point the way n does", "",
+    normal.checks = {{"your answer is the zero vector, though n is not: every nonzero n has a direction, however short "
+                      "or long it is",
+                      "",
+                      [](const std::vector<Value>& in, const std::vector<double>& out) {
+                          return vec3Of(in[0]) == glm::dvec3(0) || vec3At(out) != glm::dvec3(0);
+                      }},
+                     {"your answer does not point the way n does", "",
                       [](const std::vector<Value>& in, const std::vector<double>& out) {
                           return checks::sameWay(vec3At(out), vec3Of(in[0]));
                       }},
                      kUnit};
     registerFunctionSuite(normal);
     FunctionSuite towards = suite("L3.5", "vec3 unitTowards(vec3 p, vec3 q)");
-    towards.checks = {{"your answer does not point from p towards q", "",
+    towards.checks = {{"your answer is the zero vector, though q and p differ: q - p has a direction however short "
+                       "or long it is",
+                       "",
+                       [](const std::vector<Value>& in, const std::vector<double>& out) {
+                           return vec3Of(in[0]) == vec3Of(in[1]) || vec3At(out) != glm::dvec3(0);
+                       }},
+                      {"your answer does not point from p towards q", "",
                        [](const std::vector<Value>& in, const std::vector<double>& out) {
                            return checks::sameWay(vec3At(out), vec3Of(in[1]) - vec3Of(in[0]));
                        }},
@@ -146,7 +164,9 @@ const bool registered = [] {
     FunctionSuite hit = suite("L3.8", "vec3 intersectApplied(vec3 p, vec3 r, mat4 model2picture)", "intersectPicture",
                               kIntersectApplied);
     hit.packed = true;
-    hit.checks = {{"the point p + s r for your s is not in the picture's plane", "",
+    hit.checks = {{"you report a miss, and the ray does meet the picture", "",
+                   [](const std::vector<Value>&, const std::vector<double>& out) { return out[0] >= 0; }},
+                  {"the point p + s r for your s is not in the picture's plane", "",
                    [](const std::vector<Value>& in, const std::vector<double>& out) {
                        return out[0] >= 0 && std::abs(hitInPicture(in, out).z) <= 1e-4 * pictureScale(in, out);
                    }},
@@ -156,6 +176,10 @@ const bool registered = [] {
                        double scale = 1e-4 * pictureScale(in, out);
                        return out[0] >= 0 && std::abs(q.x - out[1]) <= scale && std::abs(q.y - out[2]) <= scale;
                    }}};
+    hit.conditions = {{"the ray meets the picture's plane from the side its normal points to (r'_z < 0)",
+                       [](const std::vector<Value>& in) { return towardsNormal(in) < 0; }},
+                      {"the ray meets the picture's plane from behind, the side away from its normal (r'_z > 0)",
+                       [](const std::vector<Value>& in) { return towardsNormal(in) > 0; }}};
     registerFunctionSuite(hit);
     FunctionSuite color =
         suite("L3.9", "vec4 pictureColorApplied(sampler2D picture, vec2 xy)", "pictureColor", kPictureColorApplied);

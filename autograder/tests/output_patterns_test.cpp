@@ -195,5 +195,26 @@ TEST(OutputPatterns, ACheckIsNotAskedWhereTheExpectedAnswerLacksIt) {
     EXPECT_EQ(m.pattern(), "");
 }
 
+// Which cases fail: said when every wrong case has the property and the
+// cases without it are all right, and not when wrong cases lie on both sides
+// or every case of the group has it.
+TEST(OutputPatterns, WhichInputsTheWrongCasesShare) {
+    Made m = returning("float f(float x)");
+    m.suite.conditions = {{"x is negative", [](const std::vector<Value>& in) { return in[0].v[0] < 0; }}};
+    auto add = [&](double x, double expected, double got) {
+        m.add({expected}, {got});
+        m.cases.back().in = {Value(x)};
+    };
+    add(-1, 0.3, 0.9), add(-2, 0.7, 0.8), add(1, 0.5, 0.5), add(2, 0.1, 0.1);
+    EXPECT_EQ(m.pattern(), "Every wrong case here is one where x is negative; the cases here without that are right.");
+    add(3, 0.2, 0.6);
+    EXPECT_EQ(m.pattern(), "");
+    Made all = returning("float f(float x)");
+    all.suite.conditions = m.suite.conditions;
+    all.add({0.35}, {0.9});
+    all.cases.back().in = {Value(-1.0)};
+    EXPECT_EQ(all.pattern(), "");
+}
+
 }  // namespace
 }  // namespace texmap
