@@ -91,7 +91,7 @@ struct Step {
 
 static std::vector<Row> measure(const Case& k, Lab1& lab1, const std::vector<Method>& methods, const Options& opts,
                                 const Step& o, const std::string& backend, double* analytic,
-                                double* truthLargest = nullptr) {
+                                Results* truthsOf = nullptr) {
     std::string path = projectRoot() + "/bench/" + k.scene + "-" + k.texture + ".toml";
     Scene scene = parseScene(sceneToml(k.scene, k.texture, k.size), path);
     Image texture = loadTextureImage(scene, *scene.texture("tex1"));
@@ -105,7 +105,10 @@ static std::vector<Row> measure(const Case& k, Lab1& lab1, const std::vector<Met
             std::fprintf(stderr, "bench: %s %s %dx%d: the ground truth did not converge (N against 2N: %.2e)\n",
                          k.scene.c_str(), k.texture.c_str(), k.size, k.size, t.convergence);
         convergence = std::max(convergence, t.convergence);
-        if (truthLargest) *truthLargest = std::max(*truthLargest, t.largest);
+        if (truthsOf) {
+            truthsOf->truthLargest = std::max(truthsOf->truthLargest, t.largest);
+            truthsOf->truthRefined += t.refined, truthsOf->truthUnsettled += t.unsettled;
+        }
         truths.push_back(std::move(t.picture));
     }
     if (analytic && k.scene == "one-axis" && k.texture == "sinusoid")
@@ -222,7 +225,7 @@ Results runExperiments(const Options& o) {
         for (const std::string& scene : scenes)
             for (const std::string& texture : textures)
                 for (Row& r : measure({"filters", scene, texture, size, o.positions}, lab1, methods, o, step, backend,
-                                      &out.analyticLargest, &out.truthLargest))
+                                      &out.analyticLargest, &out))
                     out.rows.push_back(r);
         for (int s : sizes)
             for (Row& r : measure({"growth", "floor-10", "checker", s, 1}, lab1, methods, o, step, backend, nullptr))

@@ -47,6 +47,8 @@ struct Results {
     std::string renderer;                  // GL_RENDERER of the main context
     std::vector<std::string> unavailable;  // "window: why", for backends that could not run
     double truthLargest = 0;               // the largest one-pixel, one-channel difference between N and 2N
+    long truthRefined = 0;                 // pixels estimated again at a larger N (TruthOptions::refineTo)
+    long truthUnsettled = 0;               // of those, still over half a step apart at the largest
     double analyticLargest = 0;            // the one-axis sinusoid truth's largest distance from 1/2
 };
 

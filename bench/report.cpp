@@ -136,10 +136,13 @@ std::string summaryMarkdown(const Results& res, const RunInfo& info) {
         "- **Ground truth**: the box integral over each pixel of the bilinear level-0 texture, in double "
         "precision, sampled at the centres of an Nx x Ny grid of cells and again of a 2Nx x 2Ny one. The largest "
         "RMSE between the two over all cases is %.2e; the tolerance is %.2e (half an 8-bit step), so %s. The "
-        "largest difference in one channel of one pixel is %.2e (%.2f of an 8-bit step). An error within the "
-        "tolerance of the first of a rank shares its rank (=).\n",
+        "largest difference in one channel of one pixel is %.2e (%.2f of an 8-bit step): a pixel still more "
+        "than half a step apart is estimated again at twice N, up to %d in each direction (%ld pixels were, "
+        "%ld of them still apart at %d). An error within the tolerance of the first of a rank shares its rank "
+        "(=).\n",
         convergence, kTruthTolerance, convergence <= kTruthTolerance ? "every truth is accepted" : "SOME TRUTH IS NOT",
-        res.truthLargest, res.truthLargest * 255);
+        res.truthLargest, res.truthLargest * 255, TruthOptions{}.refineTo, res.truthRefined, res.truthUnsettled,
+        TruthOptions{}.refineTo);
     md += format(
         "- **Analytic check**: at 8 texels a pixel the sinusoid's box average is exactly 1/2; the truth of "
         "one-axis/sinusoid is at most %.2e from it.\n",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "bench/methods.h"
 #include "bench/report.h"
 #include "framework/error.h"
+#include "framework/files.h"
 #include "framework/format.h"
 #include "framework/framebuffer.h"
 #include "framework/lab.h"
@@ -32,9 +34,26 @@ int shadingUnits(const ShadingOptions& o) {
     int n = 0;
     for (const std::string& id : o.labs) {
         n += findLab(id).lastStep() + int(growthSizes(o.quick).size());
-        if (id == "04-diamond") n += mostBounces() + 1;
+        if (id == "04-diamond") n += mostBounces() + 1 + 4 + 2;
     }
     return n;
+}
+
+// The solution with schlick() returning the exact equations' share: their
+// cost in the same program. The copy is written to `copy`.
+static ProgramFiles exactFresnelFiles(const Lab& lab, const std::string& copy) {
+    std::string dir = shaderDir(lab, true, ""), path = dir + "/diamond.glsl", text = readTextFile(path);
+    const std::string head = "float schlick(float c, float ratio) {";
+    size_t at = text.find(head);
+    if (at == std::string::npos) throw Error(where(path) + "no `" + head + "` for the bench to replace");
+    text.replace(at, head.size(),
+                 "float fresnelExact(float c, float ratio);\n"
+                 "float schlick(float c, float ratio) { return fresnelExact(c, ratio); }\n"
+                 "float schlickAsWritten(float c, float ratio) {");
+    writeFileAtomic(copy, text);
+    ProgramFiles files = lab.programFiles(dir);
+    std::replace(files.fragment.begin(), files.fragment.end(), path, copy);
+    return files;
 }
 
 static void resize(Scene& scene, int width) {
@@ -43,17 +62,17 @@ static void resize(Scene& scene, int width) {
 }
 
 static ShadingRow measure(const std::string& experiment, const Scene& scene, const std::string& name, const Lab& lab,
-                          ProgramCache& programs, int step, const ShadingOptions& o) {
+                          ProgramCache& programs, int step, const ShadingOptions& o, StoneReference reference = {}) {
     ShadingRow row;
     row.experiment = experiment, row.lab = lab.id, row.scene = name, row.step = step, row.size = scene.width;
     row.height = scene.height;
     if (auto b = scene.params.find("bounces"); b != scene.params.end()) row.bounces = int(b->second.value);
     ShadingCheck check;
     if (lab.id == "04-diamond") {
-        StoneCheck stone = checkDiamondShading(scene, lab, programs, step);
+        StoneCheck stone = checkDiamondShading(scene, lab, programs, step, reference);
         check = stone;
         bool weighs = step == 5 || (step == 7 && scene.param("fresnel", 1) >= 0.5);
-        row.schlickVsExact = weighs ? stone.schlickVsExactSteps : -1;
+        row.schlickVsExact = weighs && reference.exactFresnel <= 0 ? stone.schlickVsExactSteps : -1;
     } else {
         check = checkMirrorShading(scene, lab, programs, step);
     }
@@ -69,21 +88,6 @@ static ShadingRow measure(const std::string& experiment, const Scene& scene, con
     return row;
 }
 
-static double rmseSteps(const Image& a, const Image& b) {
-    double sum = 0;
-    long n = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            float p[3], q[3];
-            a.get(x, y, p, 3), b.get(x, y, q, 3);
-            for (int k = 0; k < 3; ++k) {
-                double d = (std::clamp(double(p[k]), 0.0, 1.0) - std::clamp(double(q[k]), 0.0, 1.0)) * 255;
-                sum += d * d, ++n;
-            }
-        }
-    return n ? std::sqrt(sum / double(n)) : 0;
-}
-
 std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
     std::vector<ShadingRow> rows;
     for (const std::string& id : o.labs) {
@@ -97,22 +101,44 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
         }
         if (id == "04-diamond") {
             // The bounces step on its own scene: each count against the
-            // reference, and the picture against the one at the most bounces.
+            // reference at the same count (the solution's arithmetic), and
+            // against a converged stone. Inside the stone total internal
+            // reflection keeps all of the light, so a path's weight never
+            // falls below half a step: converged means every path has left.
             std::string name = sceneShowingStep(lab, 4);
             Scene scene = loadScene(lab.scenePath(name));
             if (o.quick) resize(scene, 48);
-            std::vector<Image> pictures;
-            std::vector<ShadingRow> counted;
             for (int b = 0, most = mostBounces(); b <= most; ++b) {
                 scene.params["bounces"].value = b;
-                counted.push_back(measure("bounces", scene, name, lab, programs, 4, o));
-                Scene floatScene = scene;
-                floatScene.format = ColorFormat::RGBA32F;
-                pictures.push_back(renderScene(floatScene, lab, programs, 4));
+                ShadingRow row = measure("bounces", scene, name, lab, programs, 4, o);
+                StoneCheck converged = checkDiamondShading(scene, lab, programs, 4, {kBounceCap});
+                row.againstConverged = converged.meanSteps(), row.largestAgainstConverged = converged.worstSteps;
+                row.convergedBounces = converged.bouncesTaken, row.trapped = converged.trapped;
+                rows.push_back(row);
             }
-            for (size_t b = 0; b < counted.size(); ++b) {
-                counted[b].againstMostBounces = rmseSteps(pictures[b], pictures.back());
-                rows.push_back(counted[b]);
+        }
+        if (id == "04-diamond") {
+            // Schlick against the exact Fresnel equations, each timed and
+            // both against a reference weighed by the exact ones, on both
+            // sides of the interface: light entering the stone (`fresnel`)
+            // and leaving a bubble's denser medium (`bubble`).
+            std::string copy = (std::filesystem::temp_directory_path() / "texmap-bench-exact-fresnel.glsl").string();
+            ProgramCache exact(exactFresnelFiles(lab, copy));
+            for (const char* name : {"fresnel", "bubble"}) {
+                Scene scene = loadScene(lab.scenePath(name));
+                if (o.quick) resize(scene, 48);
+                rows.push_back(measure("fresnel-schlick", scene, name, lab, programs, 5, o, {-1, -1, 1}));
+                rows.push_back(measure("fresnel-exact", scene, name, lab, exact, 5, o, {-1, -1, 1}));
+            }
+            std::filesystem::remove(copy);
+            // Dispersion: three traces a pixel against the colour error of
+            // one, both against a reference with each channel's own index.
+            Scene full = loadScene(lab.scenePath(lab.firstScene));
+            if (o.quick) resize(full, 48);
+            for (int on : {0, 1}) {
+                full.params["dispersion"].value = float(on);
+                rows.push_back(measure(on ? "dispersion-on" : "dispersion-off", full, lab.firstScene, lab, programs, 7,
+                                       o, {-1, 1, -1}));
             }
         }
         // The first scene at its own step (lab 3's mirror, lab 4's full diamond) as the picture grows.
@@ -128,17 +154,19 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
 std::string shadingCsv(const std::vector<ShadingRow>& rows) {
     std::string out =
         "experiment,lab,scene,step,size,height,bounces,pixels,masked,largest_steps,mean_steps,over_one,non_finite,"
-        "schlick_vs_exact_steps,against_most_bounces,ms_per_frame,gpu_ms_per_frame\n";
+        "schlick_vs_exact_steps,against_converged_mean_steps,against_converged_largest_steps,converged_bounces,"
+        "trapped,ms_per_frame,gpu_ms_per_frame\n";
     for (const ShadingRow& r : rows)
-        out += format("%s,%s,%s,%d,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%.4g,%.4g\n", r.experiment.c_str(),
-                      r.lab.c_str(), r.scene.c_str(), r.step, r.size, r.height, r.bounces, r.pixels, r.masked,
-                      r.largest, r.mean, r.overOne, r.nonFinite, r.schlickVsExact, r.againstMostBounces, r.ms, r.gpuMs);
+        out += format("%s,%s,%s,%d,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%d,%d,%ld,%.4g,%.4g\n",
+                      r.experiment.c_str(), r.lab.c_str(), r.scene.c_str(), r.step, r.size, r.height, r.bounces,
+                      r.pixels, r.masked, r.largest, r.mean, r.overOne, r.nonFinite, r.schlickVsExact,
+                      r.againstConverged, r.largestAgainstConverged, r.convergedBounces, r.trapped, r.ms, r.gpuMs);
     return out;
 }
 
 std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::string& path) {
     std::vector<ShadingRow> rows;
-    CsvLines lines(csv, path, 17);
+    CsvLines lines(csv, path, 20);
     for (size_t i = 0; i < lines.size(); ++i) {
         auto integer = [&](size_t k) { return long(lines.number(i, k)); };
         ShadingRow r;
@@ -146,8 +174,9 @@ std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::strin
         r.step = int(integer(3)), r.size = int(integer(4)), r.height = int(integer(5)), r.bounces = int(integer(6));
         r.pixels = integer(7), r.masked = integer(8), r.largest = int(integer(9));
         r.mean = lines.number(i, 10), r.overOne = integer(11), r.nonFinite = integer(12);
-        r.schlickVsExact = int(integer(13)), r.againstMostBounces = lines.number(i, 14);
-        r.ms = lines.number(i, 15), r.gpuMs = lines.number(i, 16);
+        r.schlickVsExact = int(integer(13)), r.againstConverged = lines.number(i, 14);
+        r.largestAgainstConverged = int(integer(15)), r.convergedBounces = int(integer(16)), r.trapped = integer(17);
+        r.ms = lines.number(i, 18), r.gpuMs = lines.number(i, 19);
         rows.push_back(r);
     }
     return rows;
@@ -169,12 +198,28 @@ std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
                          r.schlickVsExact < 0 ? "" : std::to_string(r.schlickVsExact).c_str(), r.ms, r.gpuMs);
     md +=
         "\n### Bounces: lab 4's step 4, each count\n\n"
-        "| bounces | largest vs reference | mean | RMSE against the most bounces | ms | GPU ms |\n"
-        "|---|---|---|---|---|---|\n";
+        "Against the reference at the same count (the arithmetic), and against the converged stone (the "
+        "answer).\n\n"
+        "| bounces | largest vs reference | mean | mean vs converged | largest vs converged | ms | GPU ms |\n"
+        "|---|---|---|---|---|---|---|\n";
+    const ShadingRow* converged = nullptr;
     for (const ShadingRow& r : rows)
         if (r.experiment == "bounces")
-            md += format("| %d | %d | %.3f | %.2f | %.2f | %.2f |\n", r.bounces, r.largest, r.mean,
-                         r.againstMostBounces, r.ms, r.gpuMs);
+            converged = &r, md += format("| %d | %d | %.3f | %.2f | %d | %.2f | %.2f |\n", r.bounces, r.largest, r.mean,
+                                         r.againstConverged, r.largestAgainstConverged, r.ms, r.gpuMs);
+    if (converged)
+        md += format("\nThe converged stone took up to %d bounces; %ld pixels were still trapped after %d.\n",
+                     converged->convergedBounces, converged->trapped, kBounceCap);
+    md +=
+        "\n### Schlick against the exact Fresnel equations, and dispersion\n\n"
+        "Every row against the reference of the better method (the exact equations' share; each channel its own "
+        "index), so the first of each pair is the method's error and the second the arithmetic's.\n\n"
+        "| method | scene | step | largest | mean | over 1 step | ms | GPU ms |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+    for (const ShadingRow& r : rows)
+        if (r.experiment.rfind("fresnel-", 0) == 0 || r.experiment.rfind("dispersion-", 0) == 0)
+            md += format("| %s | %s | %d | %d | %.3f | %ld | %.2f | %.2f |\n", r.experiment.c_str(), r.scene.c_str(),
+                         r.step, r.largest, r.mean, r.overOne, r.ms, r.gpuMs);
     md +=
         "\n### Growth: each lab's first scene at its own step\n\n"
         "| lab | scene | step | size | largest | mean | ms | GPU ms | ms per megapixel |\n"
@@ -188,20 +233,15 @@ std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
 
 std::string shadingPlots(const std::vector<ShadingRow>& rows, std::vector<std::pair<std::string, std::string>>& data) {
     std::string bounces, gp;
-    // The most bounces is the error's reference itself: no error point there.
-    int most = 0;
     for (const ShadingRow& r : rows)
-        if (r.experiment == "bounces") most = std::max(most, r.bounces);
-    for (const ShadingRow& r : rows)
-        if (r.experiment == "bounces")
-            bounces += r.bounces == most ? format("%d - %.6g\n", r.bounces, r.ms)
-                                         : format("%d %.6g %.6g\n", r.bounces, r.againstMostBounces, r.ms);
+        if (r.experiment == "bounces") bounces += format("%d %.6g %.6g\n", r.bounces, r.againstConverged, r.ms);
     if (!bounces.empty()) {
         data.push_back({"data/bounces.dat", bounces});
         gp +=
             "unset label 1\nunset logscale\nset datafile missing '-'\nset yrange [0:*]\nset y2tics\n"
             "set output 'bounces.svg'\nset title 'lab 4, step 4: bounces against error and time'\n"
-            "set xlabel 'bounces'\nset ylabel 'RMSE against the most bounces (8-bit steps)'\nset y2label 'ms a frame'\n"
+            "set xlabel 'bounces'\nset ylabel 'mean error against the converged stone (8-bit steps)'\n"
+            "set y2label 'ms a frame'\n"
             "plot 'data/bounces.dat' using 1:2 with linespoints pt 7 title 'error', "
             "'' using 1:3 axes x1y2 with linespoints pt 5 title 'time'\n"
             "unset y2tics\nunset y2label\nset autoscale y\n";

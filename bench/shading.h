@@ -4,7 +4,8 @@
 // (autograder/reference/mirror_reference.h, diamond_reference.h): largest
 // and mean error in 8-bit steps, NaN or infinite values, time a frame;
 // Schlick against the exact Fresnel equations where a step weighs them;
-// the diamond's bounce count against its error and its time; and the cost
+// the diamond's bounce count against its error (from a converged stone) and
+// its time; and the cost
 // as the picture grows.
 #pragma once
 #include <functional>
@@ -14,17 +15,27 @@
 namespace texmap::bench {
 
 struct ShadingRow {
-    std::string experiment;  // "steps", "bounces", "growth"
+    // "steps", "bounces", "fresnel-schlick", "fresnel-exact",
+    // "dispersion-off", "dispersion-on", "growth"
+    std::string experiment;
     std::string lab, scene;
     int step = 0, size = 0, height = 0;  // size: the picture's width; its height keeps the scene's ratio
     int bounces = -1;                    // lab 4's bounce count where it was set, else -1
     long pixels = 0, masked = 0, overOne = 0, nonFinite = 0;
-    int largest = 0;                // 8-bit steps against the reference
-    double mean = 0;                // mean of each pixel's largest channel error, 8-bit steps
-    int schlickVsExact = -1;        // steps between Schlick's image and the exact equations'; -1 where unweighed
-    double againstMostBounces = 0;  // bounces: RMSE in 8-bit steps against the picture at the most bounces
+    int largest = 0;          // 8-bit steps against the reference
+    double mean = 0;          // mean of each pixel's largest channel error, 8-bit steps
+    int schlickVsExact = -1;  // steps between Schlick's image and the exact equations'; -1 where unweighed
+    // bounces: the picture against the converged stone (a reference that
+    // bounces until every path has left, up to kBounceCap): mean and largest
+    // error in 8-bit steps, and how many bounces that reference took and
+    // the pixels still trapped after kBounceCap.
+    double againstConverged = -1;
+    int largestAgainstConverged = -1, convergedBounces = -1;
+    long trapped = -1;
     double ms = 0, gpuMs = 0;
 };
+
+constexpr int kBounceCap = 1000;
 
 struct ShadingOptions {
     bool quick = false;

@@ -77,6 +77,7 @@ Picture boxIntegral(const PlaneView& view, const Image& texture, int n) {
 Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOptions& o) {
     Truth truth;
     Picture coarse = emptyPicture(view), fine = emptyPicture(view);
+    std::vector<unsigned char> refined(coarse.rgb.size(), 0), unsettled(coarse.rgb.size(), 0);
     forRows(view.height(), [&](int r) {
         for (int c = 0; c < view.width(); ++c) {
             if (!view.covers(c, r)) continue;
@@ -93,8 +94,24 @@ Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOption
             coarse.covered[at] = fine.covered[at] = 1;
             coarse.rgb[at] = pixelIntegral(view, texture, c, r, nx, ny);
             fine.rgb[at] = pixelIntegral(view, texture, c, r, 2 * nx, 2 * ny);
+            // A pixel spanning more texels than the cap samples (a grazing
+            // floor's) can pass the picture's RMSE and still be off.
+            auto apart = [&] {
+                glm::dvec3 d = glm::abs(fine.rgb[at] - coarse.rgb[at]);
+                return std::max({d.x, d.y, d.z}) > kTruthTolerance;
+            };
+            bool again = apart();
+            refined[at] = again;
+            while (again && 2 * std::max(nx, ny) < o.refineTo) {
+                nx *= 2, ny *= 2;
+                coarse.rgb[at] = fine.rgb[at];
+                fine.rgb[at] = pixelIntegral(view, texture, c, r, 2 * nx, 2 * ny);
+                again = apart();
+            }
+            unsettled[at] = again;
         }
     });
+    for (size_t i = 0; i < refined.size(); ++i) truth.refined += refined[i], truth.unsettled += unsettled[i];
     double sum = 0;
     long count = 0;
     for (size_t i = 0; i < fine.rgb.size(); ++i)

@@ -27,8 +27,12 @@ constexpr double kTruthTolerance = 0.5 / 255;
 
 struct TruthOptions {
     int samples = 8;        // the least N in each direction
-    int most = 128;         // the largest (2N is twice this)
+    int most = 128;         // the largest N from the pixel's span (2N is twice this)
     double perTexel = 4.0;  // cells per texel the pixel spans in that direction
+    // A pixel whose N and 2N estimates still differ by more than half an
+    // 8-bit step in a channel is estimated again at twice N, until they
+    // agree or 2N reaches this in each direction.
+    int refineTo = 1024;
 };
 
 // A picture of values, with a mask of the pixels that count (wholly on the
@@ -45,7 +49,9 @@ struct Picture {
 struct Truth {
     Picture picture;         // the 2N estimate
     double convergence = 0;  // RMSE between the N and 2N estimates
-    double largest = 0;      // their largest difference in one channel
+    double largest = 0;      // their largest difference in one channel, after refining
+    long refined = 0;        // pixels estimated again at a larger N
+    long unsettled = 0;      // pixels still over half a step apart at refineTo
     bool accepted() const { return convergence <= kTruthTolerance; }
 };
 

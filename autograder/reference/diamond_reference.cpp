@@ -107,23 +107,29 @@ struct Stone {
 
     // lab.frag's throughStone: in, out at the first exit inside the critical
     // angle, bouncing inside at most `bounces` times.
-    dvec4 through(dvec3 p, dvec3 n, dvec3 v, double eta, bool& doubtful) const {
+    // `taken`: the bounces before it left; `trapped`: it had not left.
+    dvec4 through(dvec3 p, dvec3 n, dvec3 v, double eta, bool& doubtful, int& taken, bool& trapped) const {
         dvec3 d = refracted(v, n, 1 / eta, doubtful);
         if (d == dvec3(0)) return nearestPicture(*pictures, p, 2 * glm::dot(n, v) * n - v, kBackground, doubtful);
         for (int bounce = 0; bounce <= bounces; ++bounce) {
             dvec3 nOut;
             p += exit(p, d, nOut, doubtful) * d;
             dvec3 leaving = refracted(-d, nOut, eta, doubtful);
-            if (leaving != dvec3(0)) return nearestPicture(*pictures, p, leaving, kBackground, doubtful);
+            if (leaving != dvec3(0)) {
+                taken = std::max(taken, bounce);
+                return nearestPicture(*pictures, p, leaving, kBackground, doubtful);
+            }
             d = d - 2 * glm::dot(d, nOut) * nOut;
         }
+        trapped = true;
         return kTrapped;
     }
 };
 
 }  // namespace
 
-StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step) {
+StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,
+                               StoneReference reference) {
     if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
     SceneRenderer renderer(scene, lab);
     if (step == 6) renderer.params()["diffGain"] = 1;
@@ -139,12 +145,14 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     const auto& params = renderer.params();
     const double index = params.at("index"), gain = params.at("diffGain");
     const bool fresnelOn = step == 5 || (step == 7 && params.at("fresnel") >= 0.5f);
-    const bool dispersion = step == 7 && params.at("dispersion") >= 0.5f;
+    const bool dispersion =
+        step == 7 && (reference.dispersion >= 0 ? reference.dispersion > 0 : params.at("dispersion") >= 0.5f);
+    const bool exactShare = reference.exactFresnel > 0;
     std::vector<PictureRef> pictures = picturesOf(scene, model2world);
     Stone stone;
     stone.faceted = object.mesh != "sphere" && object.mesh != "coarse-sphere";
     if (stone.faceted) stone.facets = facetsOf(object.mesh);
-    stone.bounces = step == 3 ? 0 : int(std::lround(params.at("bounces")));
+    stone.bounces = step == 3 ? 0 : reference.bounces >= 0 ? reference.bounces : int(std::lround(params.at("bounces")));
     stone.pictures = &pictures;
 
     StoneCheck check;
@@ -159,7 +167,8 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
             for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
             dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2])), v = unit(eye - p);
             const double c = glm::dot(n, v);
-            bool doubtful = false;
+            bool doubtful = false, trapped = false;
+            int taken = 0;
             dvec4 want(0, 0, 0, 1), exact(0, 0, 0, 1);
             if (step == 1) want = dvec4(0.5 + 0.5 * refracted(v, n, 1 / index, doubtful), 1);
             if (step == 2)
@@ -169,9 +178,9 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
             if (step >= 3 && step != 6) {
                 dvec4 mirror = fresnelOn ? nearestPicture(pictures, p, 2 * c * n - v, kBackground, doubtful) : dvec4(0);
                 auto weighed = [&](double eta, bool exactly) {
-                    dvec4 through = stone.through(p, n, v, eta, doubtful);
+                    dvec4 through = stone.through(p, n, v, eta, doubtful, taken, trapped);
                     if (!fresnelOn) return through;
-                    double r = exactly ? fresnel(c, 1 / eta) : schlick(c, 1 / eta);
+                    double r = exactly || exactShare ? fresnel(c, 1 / eta) : schlick(c, 1 / eta);
                     return through * (1 - r) + mirror * r;
                 };
                 for (bool exactly : {false, true}) {
@@ -190,6 +199,8 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
                 continue;
             }
             check.pixels++;
+            check.bouncesTaken = std::max(check.bouncesTaken, taken);
+            check.trapped += trapped;
             int worst = stepsOff(want, got, gotFloat);
             // Schlick's image against the exact equations', in the same 8-bit steps.
             if (fresnelOn && step != 6)

@@ -13,13 +13,28 @@ struct StoneCheck : ShadingCheck {
     // largest difference, in 8-bit steps, between the image Schlick's weight
     // gives and the one the exact Fresnel equations would give.
     int schlickVsExactSteps = 0;
+    // Steps 4, 5 and 7: the most bounces a compared pixel's path took before
+    // it left the stone, and the pixels whose path had still not left after
+    // the reference's bounces (drawn as the trapped colour).
+    int bouncesTaken = 0;
+    long trapped = 0;
 };
 
 // Renders `scene` at `step` with `programs` (the solution's) and compares
 // every covered pixel with the reference. Step 6 is rendered at diffGain 1,
 // so none of its difference is clipped. Throws Error for a scene the
 // reference does not handle (more than one object).
-StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step);
+//
+// What the reference does may differ from what the image does, to measure
+// a method against a better answer (-1: as the scene says): `bounces`, as
+// often as that (the image against a converged stone); `dispersion`, each
+// channel its own index or not; `exactFresnel`, the exact equations'
+// share in place of Schlick's.
+struct StoneReference {
+    int bounces = -1, dispersion = -1, exactFresnel = -1;
+};
+StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,
+                               StoneReference reference = {});
 
 // Peter's dispersion formula for diamond's index, lambda in micrometres.
 double peterIndex(double lambda);
