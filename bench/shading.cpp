@@ -34,6 +34,7 @@ int shadingUnits(const ShadingOptions& o) {
     int n = 0;
     for (const std::string& id : o.labs) {
         n += findLab(id).lastStep() + int(growthSizes(o.quick).size());
+        if (id == "03-mirror") n += 10;
         if (id == "04-diamond") n += mostBounces() + 1 + 4 + 2;
     }
     return n;
@@ -117,6 +118,44 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
                 rows.push_back(row);
             }
         }
+        if (id == "03-mirror") {
+            // The cube map against the six hung pictures, the cube of
+            // pictures growing about the sphere. The cube map looks r up
+            // alone, the hung pictures where p + s r meets them: step 9's
+            // difference at gain 1 is that parallax. Step 7 draws the hung
+            // pictures alone, step 8 both (so the cube map's own cost is the
+            // difference of the two). Side 800 is `cube-map-far`'s.
+            Scene base = loadScene(lab.scenePath("cube-map"));
+            if (o.quick) resize(base, 48);
+            for (float k : {1.0f, 2.0f, 4.0f, 16.0f, 100.0f}) {
+                Scene scene = base;
+                for (PictureDesc& p : scene.pictures) p.origin *= k, p.width *= k, p.height *= k;
+                scene.params["diffGain"].value = 1;
+                for (int step : {7, 8}) {
+                    ShadingRow row = measure("parallax", scene, "cube-map", lab, programs, step, o);
+                    row.cubeSide = 8.0 * k;
+                    if (step == 8) {
+                        Scene floatScene = scene;
+                        floatScene.format = ColorFormat::RGBA32F;
+                        floatScene.background = glm::vec4(0, 0, 0, 1);  // off the sphere: no difference
+                        Image difference = renderScene(floatScene, lab, programs, 9);
+                        double sum = 0;
+                        float rgb[3];
+                        for (int y = 0; y < difference.height; ++y)
+                            for (int x = 0; x < difference.width; ++x) {
+                                difference.get(x, y, rgb, 3);
+                                for (float c : rgb) {
+                                    double d = std::clamp(double(c), 0.0, 1.0) * 255;
+                                    sum += d * d;
+                                    row.parallaxLargest = std::max(row.parallaxLargest, int(std::lround(d)));
+                                }
+                            }
+                        row.parallaxRmse = std::sqrt(sum / (3.0 * difference.width * difference.height));
+                    }
+                    rows.push_back(row);
+                }
+            }
+        }
         if (id == "04-diamond") {
             // Schlick against the exact Fresnel equations, each timed and
             // both against a reference weighed by the exact ones, on both
@@ -155,18 +194,19 @@ std::string shadingCsv(const std::vector<ShadingRow>& rows) {
     std::string out =
         "experiment,lab,scene,step,size,height,bounces,pixels,masked,largest_steps,mean_steps,over_one,non_finite,"
         "schlick_vs_exact_steps,against_converged_mean_steps,against_converged_largest_steps,converged_bounces,"
-        "trapped,ms_per_frame,gpu_ms_per_frame\n";
+        "trapped,cube_side,parallax_rmse_steps,parallax_largest_steps,ms_per_frame,gpu_ms_per_frame\n";
     for (const ShadingRow& r : rows)
-        out += format("%s,%s,%s,%d,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%d,%d,%ld,%.4g,%.4g\n",
+        out += format("%s,%s,%s,%d,%d,%d,%d,%ld,%ld,%d,%.4g,%ld,%ld,%d,%.4g,%d,%d,%ld,%.4g,%.4g,%d,%.4g,%.4g\n",
                       r.experiment.c_str(), r.lab.c_str(), r.scene.c_str(), r.step, r.size, r.height, r.bounces,
                       r.pixels, r.masked, r.largest, r.mean, r.overOne, r.nonFinite, r.schlickVsExact,
-                      r.againstConverged, r.largestAgainstConverged, r.convergedBounces, r.trapped, r.ms, r.gpuMs);
+                      r.againstConverged, r.largestAgainstConverged, r.convergedBounces, r.trapped, r.cubeSide,
+                      r.parallaxRmse, r.parallaxLargest, r.ms, r.gpuMs);
     return out;
 }
 
 std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::string& path) {
     std::vector<ShadingRow> rows;
-    CsvLines lines(csv, path, 20);
+    CsvLines lines(csv, path, 23);
     for (size_t i = 0; i < lines.size(); ++i) {
         auto integer = [&](size_t k) { return long(lines.number(i, k)); };
         ShadingRow r;
@@ -176,7 +216,9 @@ std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::strin
         r.mean = lines.number(i, 10), r.overOne = integer(11), r.nonFinite = integer(12);
         r.schlickVsExact = int(integer(13)), r.againstConverged = lines.number(i, 14);
         r.largestAgainstConverged = int(integer(15)), r.convergedBounces = int(integer(16)), r.trapped = integer(17);
-        r.ms = lines.number(i, 18), r.gpuMs = lines.number(i, 19);
+        r.cubeSide = lines.number(i, 18), r.parallaxRmse = lines.number(i, 19);
+        r.parallaxLargest = int(integer(20));
+        r.ms = lines.number(i, 21), r.gpuMs = lines.number(i, 22);
         rows.push_back(r);
     }
     return rows;
@@ -210,6 +252,20 @@ std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
     if (converged)
         md += format("\nThe converged stone took up to %d bounces; %ld pixels were still trapped after %d.\n",
                      converged->convergedBounces, converged->trapped, kBounceCap);
+    md +=
+        "\n### The cube map against the hung pictures: lab 3, the cube of pictures growing\n\n"
+        "Step 7 draws the six hung pictures, step 8 them and the cube map; the parallax is the cube map's "
+        "difference from the hung pictures (step 9 at gain 1) over the whole picture.\n\n"
+        "| cube side | hung pictures ms | both ms | parallax RMSE | parallax largest |\n"
+        "|---|---|---|---|---|\n";
+    for (const ShadingRow& r : rows)
+        if (r.experiment == "parallax" && r.step == 8) {
+            double hung = 0;
+            for (const ShadingRow& h : rows)
+                if (h.experiment == "parallax" && h.step == 7 && h.cubeSide == r.cubeSide) hung = h.ms;
+            md +=
+                format("| %g | %.2f | %.2f | %.2f | %d |\n", r.cubeSide, hung, r.ms, r.parallaxRmse, r.parallaxLargest);
+        }
     md +=
         "\n### Schlick against the exact Fresnel equations, and dispersion\n\n"
         "Every row against the reference of the better method (the exact equations' share; each channel its own "
@@ -245,6 +301,38 @@ std::string shadingPlots(const std::vector<ShadingRow>& rows, std::vector<std::p
             "plot 'data/bounces.dat' using 1:2 with linespoints pt 7 title 'error', "
             "'' using 1:3 axes x1y2 with linespoints pt 5 title 'time'\n"
             "unset y2tics\nunset y2label\nset autoscale y\n";
+    }
+    std::string parallax;
+    for (const ShadingRow& r : rows)
+        if (r.experiment == "parallax" && r.step == 8)
+            for (const ShadingRow& h : rows)
+                if (h.experiment == "parallax" && h.step == 7 && h.cubeSide == r.cubeSide)
+                    parallax += format("%g %.6g %.6g %.6g\n", r.cubeSide, r.parallaxRmse, h.ms, r.ms);
+    if (!parallax.empty()) {
+        data.push_back({"data/parallax.dat", parallax});
+        gp +=
+            "unset label 1\nset logscale x\nset yrange [0:*]\nset y2tics\n"
+            "set output 'parallax.svg'\nset title 'lab 3: the cube map against the hung pictures'\n"
+            "set xlabel 'side of the cube of pictures'\nset ylabel 'parallax, RMSE (8-bit steps)'\n"
+            "set y2label 'ms a frame'\n"
+            "plot 'data/parallax.dat' using 1:2 with linespoints pt 7 title 'cube map error', "
+            "'' using 1:3 axes x1y2 with linespoints pt 5 title 'hung pictures (step 7) ms', "
+            "'' using 1:4 axes x1y2 with linespoints pt 9 title 'both (step 8) ms'\n"
+            "unset y2tics\nunset y2label\nunset logscale\nset autoscale y\n";
+    }
+    std::string methods;
+    for (const ShadingRow& r : rows)
+        if (r.experiment.rfind("fresnel-", 0) == 0 || r.experiment.rfind("dispersion-", 0) == 0)
+            methods += format("%.6g %.6g \"%s %s\"\n", r.ms, r.mean, r.experiment.c_str(), r.scene.c_str());
+    if (!methods.empty()) {
+        data.push_back({"data/lab4-methods.dat", methods});
+        gp +=
+            "unset label 1\nunset logscale\nset logscale y\n"
+            "set output 'lab4-methods.svg'\nset title 'lab 4: each method against the better one, and its time'\n"
+            "set xlabel 'ms a frame'\nset ylabel 'mean error against the better method (8-bit steps)'\n"
+            "plot 'data/lab4-methods.dat' using 1:2 with points pt 7 notitle, "
+            "'' using 1:2:3 with labels offset 1,0.5 left notitle\n"
+            "unset logscale\n";
     }
     std::map<std::string, std::string> growth;
     for (const ShadingRow& r : rows)

@@ -16,7 +16,7 @@ namespace texmap::bench {
 
 struct ShadingRow {
     // "steps", "bounces", "fresnel-schlick", "fresnel-exact",
-    // "dispersion-off", "dispersion-on", "growth"
+    // "dispersion-off", "dispersion-on", "parallax", "growth"
     std::string experiment;
     std::string lab, scene;
     int step = 0, size = 0, height = 0;  // size: the picture's width; its height keeps the scene's ratio
@@ -29,6 +29,11 @@ struct ShadingRow {
     // bounces until every path has left, up to kBounceCap): mean and largest
     // error in 8-bit steps, and how many bounces that reference took and
     // the pixels still trapped after kBounceCap.
+    // parallax: the side of the cube of pictures, and at step 8 the cube
+    // map's difference from the hung pictures (step 9 at gain 1), RMSE over
+    // the picture and largest, in 8-bit steps.
+    double cubeSide = -1, parallaxRmse = -1;
+    int parallaxLargest = -1;
     double againstConverged = -1;
     int largestAgainstConverged = -1, convergedBounces = -1;
     long trapped = -1;

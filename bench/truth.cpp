@@ -100,10 +100,14 @@ Truth groundTruth(const PlaneView& view, const Image& texture, const TruthOption
                 glm::dvec3 d = glm::abs(fine.rgb[at] - coarse.rgb[at]);
                 return std::max({d.x, d.y, d.z}) > kTruthTolerance;
             };
+            // Twice as many cells along the axes the pixel's span wants more
+            // on (the capped one of a grazing pixel), else along both.
+            bool wantsX = ex * o.perTexel > nx, wantsY = ey * o.perTexel > ny;
+            if (!wantsX && !wantsY) wantsX = wantsY = true;
             bool again = apart();
             refined[at] = again;
-            while (again && 2 * std::max(nx, ny) < o.refineTo) {
-                nx *= 2, ny *= 2;
+            while (again && 2 * std::max(wantsX ? 2 * nx : nx, wantsY ? 2 * ny : ny) <= o.refineTo) {
+                nx *= wantsX ? 2 : 1, ny *= wantsY ? 2 : 1;
                 coarse.rgb[at] = fine.rgb[at];
                 fine.rgb[at] = pixelIntegral(view, texture, c, r, 2 * nx, 2 * ny);
                 again = apart();

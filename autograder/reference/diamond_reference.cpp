@@ -215,6 +215,13 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     return check;
 }
 
+double schlickShare(double c, double ratio) {
+    return schlick(c, ratio);
+}
+double exactShare(double c, double ratio) {
+    return fresnel(c, ratio);
+}
+
 double peterIndex(double lambda) {
     double L = lambda * lambda;
     return std::sqrt(1 + 4.3356 * L / (L - 0.1060 * 0.1060) + 0.3306 * L / (L - 0.1750 * 0.1750));

@@ -39,4 +39,9 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
 // Peter's dispersion formula for diamond's index, lambda in micrometres.
 double peterIndex(double lambda);
 
+// The share reflected, as the lab's schlick() and fresnelExact() define it,
+// in double: c = dot(n, v) on the incident side, ratio = n_from / n_to.
+double schlickShare(double c, double ratio);
+double exactShare(double c, double ratio);
+
 }  // namespace texmap

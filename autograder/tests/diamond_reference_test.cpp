@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include "autograder/reference/diamond_reference.h"
 #include "framework/context.h"
+#include "framework/format.h"
 #include "framework/tests/test_util.h"
 
 namespace texmap {
@@ -48,6 +50,53 @@ TEST(HandoutNumbers, PetersFormulaAndTheLabsWavelengthsAsTheHandoutStatesThem) {
     }
 }
 
+std::string handout(const char* lab) {
+    std::ifstream in(std::string(TEXMAP_SOURCE_DIR) + "/docs/labs/" + lab + ".md");
+    std::string line, text;
+    while (std::getline(in, line)) text += line + " ";
+    return text;
+}
+
+// What section 8 of the handout says of schlick-exact-bubble (step 6 on
+// the bubble: index 0.75, gain 8), recomputed from the two shares at every
+// thousandth of a degree up to the critical angle: each number is formatted
+// as the handout prints it and must appear there.
+TEST(HandoutNumbers, TheBubblesGreyRingAsTheHandoutStatesIt) {
+    const double ratio = 1 / 0.75, gain = 8, critical = std::asin(0.75) * 180 / M_PI;
+    auto grey = [&](double degrees, bool incident) {
+        double c = std::cos(degrees * M_PI / 180), r0 = std::pow((1 - ratio) / (1 + ratio), 2);
+        double approx = incident ? r0 + (1 - r0) * std::pow(1 - c, 5) : schlickShare(c, ratio);
+        return std::min(std::fabs(approx - exactShare(c, ratio)) * gain, 1.0);
+    };
+    double passes = -1, brightest = 0, brightestAt = 0, crossing = -1, band = 0;
+    double incidentLow = 1, incidentHigh = 0, incidentPasses = -1, white = -1;
+    double r0 = std::pow((1 - ratio) / (1 + ratio), 2);
+    for (double t = 0; t < critical; t += 0.001) {
+        double c = std::cos(t * M_PI / 180), g = grey(t, false), gi = grey(t, true);
+        double below = schlickShare(c, ratio) - exactShare(c, ratio);
+        double next = schlickShare(std::cos((t + 0.001) * M_PI / 180), ratio) -
+                      exactShare(std::cos((t + 0.001) * M_PI / 180), ratio);
+        if (passes < 0 && g > 0.1) passes = t;
+        if (g > brightest) brightest = g, brightestAt = t;
+        if (crossing < 0 && t > 30 && below < 0 && next >= 0) crossing = t;
+        if (crossing < 0) band = std::max(band, g);
+        double incident = r0 + (1 - r0) * std::pow(1 - c, 5);
+        incidentLow = std::min(incidentLow, incident), incidentHigh = std::max(incidentHigh, incident);
+        if (incidentPasses < 0 && gi > 0.1) incidentPasses = t;
+        if (white < 0 && gi >= 1) white = t;
+    }
+    double at48 = std::cos(48 * M_PI / 180);
+    std::string text = handout("04-diamond");
+    for (const std::string& claim :
+         {format("asin(0.75) = %.1f°", critical),
+          format("(%.2f against %.2f at 48°)", schlickShare(at48, ratio), exactShare(at48, ratio)),
+          format("passes 0.1 at %.1f° and is brightest, %.2f, at %.1f°", passes, brightest, brightestAt),
+          format("grey %.2f at most, and a dark line at %.1f°", band, crossing),
+          format("between %.3f and %.3f all the way to the critical angle", incidentLow, incidentHigh),
+          format("pass 0.1 at %.0f° and be white from %.0f° on", incidentPasses, white)})
+        EXPECT_NE(text.find(claim), std::string::npos) << "docs/labs/04-diamond.md should say: " << claim;
+}
+
 TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
     if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
     auto context = createHeadless();
@@ -58,6 +107,7 @@ TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
     std::sort(scenes.begin(), scenes.end());
     long pixels = 0, masked = 0;
     int worst = 0, worstDifference = 0, schlickVsExact = 0;
+    std::map<std::string, int> stepFive;  // Schlick against exact, per scene at step 5
     std::printf("%-22s %4s %8s %7s %6s %8s\n", "scene", "step", "pixels", "masked", "worst", "exact");
     for (const std::string& path : scenes) {
         Scene scene = loadScene(path);
@@ -74,6 +124,7 @@ TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
             pixels += c.pixels, masked += c.masked;
             (step == 6 ? worstDifference : worst) = std::max(step == 6 ? worstDifference : worst, c.worstSteps);
             schlickVsExact = std::max(schlickVsExact, c.schlickVsExactSteps);
+            if (step == 5) stepFive[fs::path(path).stem().string()] = c.schlickVsExactSteps;
         }
     }
     std::printf(
@@ -82,6 +133,12 @@ TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
         pixels, masked, 100.0 * double(masked) / double(std::max(pixels + masked, 1L)), worst, worstDifference,
         schlickVsExact);
     EXPECT_GT(pixels, 100000);
+    // The handout's table of Schlick against the exact equations quotes these.
+    std::string text = handout("04-diamond");
+    for (const std::string& claim : {format("| index 4 (`index-huge`) | %d steps |", stepFive["index-huge"]),
+                                     format("| the bubble, index 0.75 | %d steps,", stepFive["bubble"]),
+                                     format("| index 1 (`index-one` at step 5) | %d steps:", stepFive["index-one"])})
+        EXPECT_NE(text.find(claim), std::string::npos) << "docs/labs/04-diamond.md should say: " << claim;
 }
 
 }  // namespace

@@ -230,9 +230,10 @@ TEST(Bench, QuickRunWritesCsvSummaryAndPlotsForEveryMethod) {
                 EXPECT_NE(svg.find("<svg"), std::string::npos) << e.path();
                 ++svgs;
             }
-        EXPECT_EQ(svgs, int(cases.size()) + 3);  // one a case, growth, lab 4's bounces, labs 3 and 4's growth
+        // One a case, growth, lab 4's bounces and methods, lab 3's parallax, labs 3 and 4's growth.
+        EXPECT_EQ(svgs, int(cases.size()) + 5);
     }
-    // Labs 3 and 4: every step, each bounce count, each size; no NaN.
+    // Labs 3 and 4: every step, each bounce count, cube size, Fresnel and dispersion method, size; no NaN.
     std::string shading = read("shading.csv");
     std::istringstream lines(shading);
     std::string line;
@@ -245,6 +246,11 @@ TEST(Bench, QuickRunWritesCsvSummaryAndPlotsForEveryMethod) {
     }
     EXPECT_EQ(rowsOf["steps"], findLab("03-mirror").lastStep() + findLab("04-diamond").lastStep());
     EXPECT_EQ(rowsOf["bounces"], 9);
+    EXPECT_EQ(rowsOf["parallax"], 10);  // five cube sizes, steps 7 and 8
+    EXPECT_EQ(rowsOf["fresnel-schlick"], 2);
+    EXPECT_EQ(rowsOf["fresnel-exact"], 2);
+    EXPECT_EQ(rowsOf["dispersion-off"], 1);
+    EXPECT_EQ(rowsOf["dispersion-on"], 1);
     EXPECT_EQ(rowsOf["growth"], 4);
 }
 
