@@ -2,6 +2,7 @@
 // signature and the texel-code textures its sampler input reads. Their cases
 // and expected values are the references' (autograder/reference/), or, in a
 // student copy, the visible cases export-student recorded.
+#include <cmath>
 #include <utility>
 
 #include "autograder/functions.h"
@@ -21,6 +22,16 @@ FunctionSuite samplerSuite(FunctionSuite s) {
     return s;
 }
 
+// A bilinear case's two weights: how far uv lies past the texel centre
+// below it, along s and along t, at the case's level (in: t, uv, level, ...).
+glm::dvec2 weightsOf(const std::vector<Value>& in) {
+    const codes::CodeTexture& t = codes::kTextures[size_t(in[0].v[0])];
+    int level = int(in[2].v[0]);
+    glm::dvec2 size(codes::levelWidth(t.width, level), codes::levelWidth(t.height, level));
+    glm::dvec2 x = glm::dvec2(in[1].v[0], in[1].v[1]) * size - 0.5;
+    return x - glm::floor(x);
+}
+
 const bool registered = [] {
     const std::string args = "(sampler2D t, vec2 uv, int level, ivec2 wrap, vec4 border)";
     FunctionSuite wrap = suite("L1.1", "int wrapIndex(int i, int size, int mode)");
@@ -37,7 +48,24 @@ const bool registered = [] {
     FunctionSuite nearest = samplerSuite(suite("L1.2", "vec4 sampleNearest" + args));
     nearest.show = codes::describeTexel;  // one texel: say which (blends read better as plain vec4s)
     registerFunctionSuite(nearest);
-    registerFunctionSuite(samplerSuite(suite("L1.3", "vec4 sampleBilinear" + args)));
+    FunctionSuite bilinear = samplerSuite(suite("L1.3", "vec4 sampleBilinear" + args));
+    bilinear.conditions = {
+        // Which weights go wrong: only where s and t differ (a weight of one
+        // axis used for the other), or only off the plain ones (not linear).
+        {"the weights along s and t differ (uv sits at different places between texel centres along the two "
+         "axes)",
+         [](const std::vector<Value>& in) {
+             glm::dvec2 w = weightsOf(in);
+             return std::fabs(w.x - w.y) > 1e-6;
+         }},
+        {"uv lies neither on a texel centre nor halfway between two, along s or t (a weight other than 0, 1/2 "
+         "or 1)",
+         [](const std::vector<Value>& in) {
+             glm::dvec2 w = weightsOf(in);
+             auto plain = [](double a) { return std::fabs(a) < 1e-6 || std::fabs(a - 0.5) < 1e-6; };
+             return !plain(w.x) || !plain(w.y);
+         }}};
+    registerFunctionSuite(bilinear);
     registerFunctionSuite(suite("L1.4", "float levelOfDetail(vec2 uvDx, vec2 uvDy, ivec2 size, float bias)"));
     registerFunctionSuite(samplerSuite(suite(
         "L1.5", "vec4 sampleTrilinear(sampler2D t, vec2 uv, float lambda, int lastLevel, ivec2 wrap, vec4 border)")));
