@@ -227,12 +227,35 @@ set y2tics
 set output 'bounces.svg'
 set title 'lab 4, step 4: bounces against error and time'
 set xlabel 'bounces'
-set ylabel 'RMSE against the most bounces (8-bit steps)'
+set ylabel 'mean error against the converged stone (8-bit steps)'
 set y2label 'ms a frame'
 plot 'data/bounces.dat' using 1:2 with linespoints pt 7 title 'error', '' using 1:3 axes x1y2 with linespoints pt 5 title 'time'
 unset y2tics
 unset y2label
 set autoscale y
+unset label 1
+set logscale x
+set yrange [0:*]
+set y2tics
+set output 'parallax.svg'
+set title 'lab 3: the cube map against the hung pictures'
+set xlabel 'side of the cube of pictures'
+set ylabel 'parallax, RMSE (8-bit steps)'
+set y2label 'ms a frame'
+plot 'data/parallax.dat' using 1:2 with linespoints pt 7 title 'cube map error', '' using 1:3 axes x1y2 with linespoints pt 5 title 'hung pictures (step 7) ms', '' using 1:4 axes x1y2 with linespoints pt 9 title 'both (step 8) ms'
+unset y2tics
+unset y2label
+unset logscale
+set autoscale y
+unset label 1
+unset logscale
+set logscale y
+set output 'lab4-methods.svg'
+set title 'lab 4: each method against the better one, and its time'
+set xlabel 'ms a frame'
+set ylabel 'mean error against the better method (8-bit steps)'
+plot 'data/lab4-methods.dat' using 1:2 with points pt 7 notitle, '' using 1:2:3 with labels offset 1,0.5 left notitle
+unset logscale
 set logscale xy
 set output 'shading-growth.svg'
 set title 'labs 3 and 4: time against pixels'
