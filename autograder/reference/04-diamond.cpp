@@ -148,6 +148,19 @@ std::vector<FunctionCase> sphereCases() {
     add(vec3(0, 0, 1), vec3(0, 0, 1), "leaving at once");
     add(unit(0.3, 0.4, 0.87) * 0.999f, unit(0.3, 0.4, 0.87), "leaving at once");
     add(unit(0.6, 0.8, 0) * 0.998f, unit(0.6, 0.7, 0.3), "leaving at once");
+    // A hair outside heading out: it has already left (its crossing is at
+    // s = -0.0005). 0 and a miss are right, a point further along is not.
+    {
+        vec3 p = unit(0.3, 0.4, 0.87) * 1.0005f, d = unit(0.3, 0.4, 0.87);
+        FunctionCase c;
+        c.in = {p, d};
+        c.expected = {0.0};
+        c.alsoRight = {{-1.0}};
+        c.tolerance = 1e-3;  // "about 0": a hair either side
+        c.call = "sphereExit(" + show(p) + ", " + show(d) + ")";
+        c.group = "leaving at once";
+        out.push_back(std::move(c));
+    }
     // The line misses: no real root, -1 and never NaN.
     add(vec3(2, 0, 0), vec3(0, 1, 0), "the line misses");
     add(vec3(0, 3, 0), vec3(1, 0, 0), "the line misses");

@@ -44,7 +44,9 @@ vec3 refractLecture(vec3 v, vec3 n, float ratio) {
 // may be a little under or over 1); d need not be unit, and s counts
 // lengths of d.
 // From a point on the sphere, a ray heading in leaves on the far side, and
-// one heading out leaves at once, at s about 0.
+// one heading out leaves at once, at s about 0. From a p a hair outside, a
+// ray heading out has already left: 0, a hair below it, or -1.0 (the lab
+// clamps s at 0) are all right there, and nothing further along the ray.
 // When the line p + s d does not meet the sphere at all (no real s), return
 // -1.0.
 float sphereExit(vec3 p, vec3 d) {
