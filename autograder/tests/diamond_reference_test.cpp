@@ -14,6 +14,7 @@
 #include "autograder/reference/diamond_reference.h"
 #include "framework/context.h"
 #include "framework/format.h"
+#include "framework/renderer.h"
 #include "framework/tests/test_util.h"
 
 namespace texmap {
@@ -95,6 +96,60 @@ TEST(HandoutNumbers, TheBubblesGreyRingAsTheHandoutStatesIt) {
           format("between %.3f and %.3f all the way to the critical angle", incidentLow, incidentHigh),
           format("pass 0.1 at %.0f° and be white from %.0f° on", incidentPasses, white)})
         EXPECT_NE(text.find(claim), std::string::npos) << "docs/labs/04-diamond.md should say: " << claim;
+}
+
+// Step 1's blue at the rim of `refract`, as the lab 4 handout states it: at
+// the outline itself (in double: v grazes the sphere there, so
+// v' = -ratio v - sqrt(1 - ratio^2) n, blue its z mapped to [0, 1]), for an
+// eye at infinity, and in the outermost pixels of the solution's image.
+TEST(HandoutNumbers, TheRimsBlueAtStepOneAsTheHandoutStatesIt) {
+    if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
+    const Lab& lab = findLab("04-diamond");
+    Scene scene = loadScene(lab.scenePath("refract"));
+    ASSERT_EQ(scene.objects.size(), 1u);
+    ASSERT_EQ(scene.objects[0].model2world, glm::mat4(1)) << "the sphere at the origin, as below";
+    const double ratio = 1 / 2.4;
+    glm::dvec3 eye(scene.camera.eye);
+    auto rimBlue = [&](glm::dvec3 across) {  // the outline point on eye's side of `across`
+        double a = 1 / glm::length(eye);
+        glm::dvec3 e = eye * a, side = glm::normalize(across - glm::dot(across, e) * e);
+        glm::dvec3 n = a * e + std::sqrt(1 - a * a) * side, v = glm::normalize(eye - n);
+        return 0.5 + 0.5 * (-ratio * v - std::sqrt(1 - ratio * ratio) * n).z;
+    };
+    double bottom = rimBlue({0, -1, 0}), top = rimBlue({0, 1, 0}), side = rimBlue({1, 0, 0});
+    EXPECT_NEAR(rimBlue({-1, 0, 0}), side, 1e-12);
+    double far = 0.5 - 0.5 * ratio;  // v = (0, 0, 1) all round the rim
+    // The outermost covered pixels of the image, down the middle and across it.
+    auto context = createHeadless();
+    ProgramCache solution(lab.programFiles(shaderDir(lab, true, "")));
+    Image image = renderScene(scene, lab, solution, 1);
+    auto covered = [&](int x, int y) {
+        float p[4];
+        image.get(x, y, p, 4);
+        return std::fabs(p[0] - scene.background.r) + std::fabs(p[1] - scene.background.g) +
+                   std::fabs(p[2] - scene.background.b) >
+               0.02;  // the background after 8-bit rounding stays within that
+    };
+    auto blueAt = [&](int x, int y) {
+        float p[4];
+        image.get(x, y, p, 4);
+        return double(p[2]);
+    };
+    const int w = image.width, h = image.height, cx = w / 2, cy = h / 2;
+    int yTop = 0, yBottom = h - 1, xLeft = 0, xRight = w - 1;
+    while (yTop < h && !covered(cx, yTop)) ++yTop;
+    while (yBottom >= 0 && !covered(cx, yBottom)) --yBottom;
+    while (xLeft < w && !covered(xLeft, cy)) ++xLeft;
+    while (xRight >= 0 && !covered(xRight, cy)) --xRight;
+    ASSERT_LT(yTop, yBottom);  // row 0 is the top
+    std::string text = handout("04-diamond");
+    for (const std::string& claim :
+         {format("At the outline it is %.2f at the bottom, %.2f at the sides and %.2f at the top", bottom, side, top),
+          format("would give %.2f everywhere", far),
+          format("(%.2f at the bottom and %.2f at the top of the middle column, %.2f at both ends of the middle row)",
+                 blueAt(cx, yBottom), blueAt(cx, yTop), blueAt(xLeft, cy))})
+        EXPECT_NE(text.find(claim), std::string::npos) << "docs/labs/04-diamond.md should say: " << claim;
+    EXPECT_NEAR(blueAt(xRight, cy), blueAt(xLeft, cy), 0.005) << "both ends of the middle row, to 2 decimals";
 }
 
 TEST(DiamondReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {

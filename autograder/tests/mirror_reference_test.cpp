@@ -6,9 +6,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "autograder/reference/mirror_reference.h"
 #include "framework/context.h"
+#include "framework/format.h"
 #include "framework/tests/test_util.h"
 
 namespace texmap {
@@ -49,6 +51,22 @@ TEST(MirrorReference, TheSolutionMatchesTheDoubleReferenceOnEveryPixel) {
         "step 9's difference (rendered at gain 1)\n",
         pixels, masked, 100.0 * double(masked) / double(std::max(pixels + masked, 1L)), worst, worstDifference);
     EXPECT_GT(pixels, 100000);
+    // Section 10 of the lab 3 handout quotes this run.
+    std::ifstream in(std::string(TEXMAP_SOURCE_DIR) + "/docs/labs/03-mirror.md");
+    std::string line, text;
+    while (std::getline(in, line)) text += line + " ";
+    auto grouped = [](long n) {  // 3144915 as 3,144,915
+        std::string digits = std::to_string(n), out;
+        for (size_t i = 0; i < digits.size(); ++i)
+            out += (i && (digits.size() - i) % 3 == 0 ? "," : "") + digits.substr(i, 1);
+        return out;
+    };
+    long all = pixels + masked, oneIn = masked ? std::lround(double(all) / double(masked) / 1000) * 1000 : 0;
+    std::string claim = format(
+        "%s pixels compared over %zu scenes x 9 steps, %ld masked (%.4f%%, about one pixel in %s",
+        grouped(pixels).c_str(), scenes.size(), masked, 100.0 * double(masked) / double(all), grouped(oneIn).c_str());
+    EXPECT_NE(text.find(claim), std::string::npos) << "docs/labs/03-mirror.md should say: " << claim;
+    EXPECT_NE(text.find(format("largest error %d step of 8 bits at steps 1 to 8", worst)), std::string::npos);
 }
 
 }  // namespace

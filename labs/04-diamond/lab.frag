@@ -95,8 +95,10 @@ float exitStone(vec3 p, vec3 d, out vec3 nOut) {
     // planeExit finds none, and then the ray goes straight on.
     nOut = -d;
     for (int i = 0; i < FACETS; ++i) {
+        // The first plane the ray crosses is where it leaves a convex
+        // stone: lab 3's nearer decides, as it does between pictures.
         float s = planeExit(p, d, facets[i]);
-        if (s >= 0.0 && (best < 0.0 || s < best)) {
+        if (nearer(s, best)) {
             best = s;
             nOut = facets[i].xyz;
         }
