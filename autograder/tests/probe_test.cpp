@@ -141,15 +141,22 @@ TEST(Probe, AWrongAnswerIsSeenInEveryOutput) {
 
 // A case on a boundary accepts each of its right answers, and only those,
 // and says both when it is wrong.
-TEST(Probe, ACaseWithTwoRightAnswersAcceptsEitherAndNothingElse) {
+// A suite of one signature and no probe, for checkOutputs alone; its one
+// case f(1) with the given answer.
+FunctionSuite checkedOnly(const char* signature, FunctionCase& c, std::vector<Value> expected) {
     FunctionSuite s;
-    s.signature = "vec3 f(float x)";
+    s.signature = signature;
     s.parsed = parseSignature(s.signature);
-    FunctionCase c;
     c.in = {1.0f};
-    c.expected = {glm::dvec3(-1, 0, 0)};
-    c.alsoRight = {{glm::dvec3(0)}};
+    c.expected = std::move(expected);
     c.call = "f(1)";
+    return s;
+}
+
+TEST(Probe, ACaseWithTwoRightAnswersAcceptsEitherAndNothingElse) {
+    FunctionCase c;
+    FunctionSuite s = checkedOnly("vec3 f(float x)", c, {glm::dvec3(-1, 0, 0)});
+    c.alsoRight = {{glm::dvec3(0)}};
     std::vector<FunctionCase> cases = {c, c, c, c};
     std::vector<Outputs> out = {{-1, 0, 0}, {0, 0, 0}, {-1, 0, 0.5}, {NAN, 0, 0}};
     FunctionCheck check = checkOutputs(s, cases, out, 1e-6);
@@ -161,15 +168,10 @@ TEST(Probe, ACaseWithTwoRightAnswersAcceptsEitherAndNothingElse) {
 // Outputs of very different sizes, each judged by its own tolerance: x near
 // 1e-4 off by 1% is wrong although y near 1e4 may move by far more.
 TEST(Probe, EachOutputWithItsOwnToleranceIsJudgedByItsOwnSize) {
-    FunctionSuite s;
-    s.signature = "vec2 f(float x)";
-    s.parsed = parseSignature(s.signature);
     FunctionCase c;
-    c.in = {1.0f};
-    c.expected = {glm::dvec2(3e-4, 2e4)};
+    FunctionSuite s = checkedOnly("vec2 f(float x)", c, {glm::dvec2(3e-4, 2e4)});
     c.componentTolerance = {1e-10, 1e-2};
     c.tolerance = 1e-2;
-    c.call = "f(1)";
     std::vector<FunctionCase> cases = {c, c, c};
     std::vector<Outputs> out = {{3e-4 + 5e-11, 2e4 + 5e-3}, {3e-4 + 3e-6, 2e4}, {3e-4, 2e4 + 2e-2}};
     FunctionCheck check = checkOutputs(s, cases, out, 0);
