@@ -243,19 +243,20 @@ static double componentError(double got, double want, double period) {
     return d;
 }
 
-// The largest difference of a case's outputs from what it expects, each
-// first divided by its own tolerance where the case has one per output
-// (`scale`, empty: none); NaN and an infinity not expected count as
-// infinitely far.
-static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods, bool& finite,
-                        const std::vector<double>& scale = {}) {
+// The largest difference of a case's outputs from what it expects, and
+// (`scaled`) the largest as a share of each output's own tolerance `scale`;
+// NaN and an infinity not expected count as infinitely far.
+static double caseError(const Outputs& got, const Outputs& want, const std::vector<double>& periods,
+                        const std::vector<double>& scale, bool& finite, double& scaled) {
     double worst = 0;
-    finite = true;
+    finite = true, scaled = 0;
     for (size_t k = 0; k < want.size() && k < got.size(); ++k) {
         if (got[k] != want[k] && !std::isfinite(got[k])) finite = false;
         double d = componentError(got[k], want[k], k < periods.size() ? periods[k] : 0);
-        worst = std::max(worst, k < scale.size() ? d / scale[k] : d);
+        worst = std::max(worst, d);
+        if (k < scale.size()) scaled = std::max(scaled, d / scale[k]);  // 0 / 0 (NaN) leaves it
     }
+    if (!finite) scaled = INFINITY;
     return finite ? worst : INFINITY;
 }
 
@@ -267,31 +268,29 @@ FunctionCheck checkOutputs(const FunctionSuite& suite, const std::vector<Functio
     check.caseError.assign(cases.size(), 0);
     check.caseUsed.assign(cases.size(), 0);
     for (size_t i = 0; i < cases.size(); ++i) {
+        const FunctionCase& c = cases[i];
+        // Each output within the plan's tolerance plus the case's, or plus
+        // its own where the case has one per output (outputs of their own
+        // sizes).
+        std::vector<double> scale(outputs[i].size(), tolerance + c.tolerance);
+        for (size_t k = 0; k < c.componentTolerance.size() && k < scale.size(); ++k)
+            scale[k] = tolerance + c.componentTolerance[k];
+        // The nearest of the answers the case accepts.
         bool finite;
-        double error = caseError(outputs[i], suite.flatten(cases[i].expected), suite.periods, finite);
-        for (const std::vector<Value>& other : cases[i].alsoRight) {
+        double used;
+        double error = caseError(outputs[i], suite.flatten(c.expected), suite.periods, scale, finite, used);
+        for (const std::vector<Value>& other : c.alsoRight) {
             bool otherFinite;
-            double e = caseError(outputs[i], suite.flatten(other), suite.periods, otherFinite);
+            double otherUsed;
+            double e = caseError(outputs[i], suite.flatten(other), suite.periods, scale, otherFinite, otherUsed);
             if (e < error) error = e, finite = otherFinite;
+            used = std::min(used, otherUsed);
         }
         check.caseError[i] = error;
         if (!finite) check.nonFinite++;
         check.maxError = std::max(check.maxError, error);
-        double allowed = tolerance + cases[i].tolerance;
-        check.caseUsed[i] = error == 0 ? 0 : error / allowed;
-        if (!(error <= allowed)) check.caseWrong[i] = true;
-        // Outputs of their own sizes: each within the plan's tolerance plus its own.
-        const std::vector<double>& own = cases[i].componentTolerance;
-        if (!own.empty()) {
-            std::vector<double> scale(own.size());
-            for (size_t k = 0; k < own.size(); ++k) scale[k] = tolerance + own[k];
-            double relative = caseError(outputs[i], suite.flatten(cases[i].expected), suite.periods, finite, scale);
-            for (const std::vector<Value>& other : cases[i].alsoRight)
-                relative =
-                    std::min(relative, caseError(outputs[i], suite.flatten(other), suite.periods, finite, scale));
-            check.caseUsed[i] = relative;
-            check.caseWrong[i] = !(relative <= 1);
-        }
+        check.caseUsed[i] = used;
+        check.caseWrong[i] = !(used <= 1);
         if (check.caseWrong[i]) check.wrong++;
     }
     return check;

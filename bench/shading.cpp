@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -30,12 +31,18 @@ static std::vector<int> growthSizes(bool quick) {
     return quick ? std::vector<int>{32, 64} : std::vector<int>{128, 256, 512, 1024};
 }
 
+// Lab 3's cube of pictures, scaled about the sphere (side 8 times these:
+// the last is cube-map-far's 800); lab 4's scenes for Schlick against exact.
+const float kCubeScales[] = {1, 2, 4, 16, 100};
+const char* const kFresnelScenes[] = {"fresnel", "bubble"};
+
 int shadingUnits(const ShadingOptions& o) {
     int n = 0;
     for (const std::string& id : o.labs) {
         n += findLab(id).lastStep() + int(growthSizes(o.quick).size());
-        if (id == "03-mirror") n += 10;
-        if (id == "04-diamond") n += mostBounces() + 1 + 4 + 2;
+        if (id == "03-mirror") n += 2 * int(std::size(kCubeScales));  // steps 7 and 8
+        // Each bounce count, Schlick and exact on each scene, dispersion off and on.
+        if (id == "04-diamond") n += mostBounces() + 1 + 2 * int(std::size(kFresnelScenes)) + 2;
     }
     return n;
 }
@@ -55,6 +62,21 @@ static ProgramFiles exactFresnelFiles(const Lab& lab, const std::string& copy) {
     ProgramFiles files = lab.programFiles(dir);
     std::replace(files.fragment.begin(), files.fragment.end(), path, copy);
     return files;
+}
+
+// A difference image's RMSE and largest channel, in 8-bit steps.
+static void differenceSteps(const Image& difference, double& rmse, int& largest) {
+    double sum = 0;
+    float rgb[3];
+    for (int y = 0; y < difference.height; ++y)
+        for (int x = 0; x < difference.width; ++x) {
+            difference.get(x, y, rgb, 3);
+            for (float c : rgb) {
+                double d = std::clamp(double(c), 0.0, 1.0) * 255;
+                sum += d * d, largest = std::max(largest, int(std::lround(d)));
+            }
+        }
+    rmse = std::sqrt(sum / (3.0 * difference.width * difference.height));
 }
 
 static void resize(Scene& scene, int width) {
@@ -100,6 +122,33 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
             if (o.quick) resize(scene, 48);
             rows.push_back(measure("steps", scene, name, lab, programs, step, o));
         }
+        if (id == "03-mirror") {
+            // The cube map against the six hung pictures, the cube of
+            // pictures growing about the sphere. The cube map looks r up
+            // alone, the hung pictures where p + s r meets them: step 9's
+            // difference at gain 1 is that parallax. Step 7 draws the hung
+            // pictures alone, step 8 both (so the cube map's own cost is the
+            // difference of the two). Side 800 is `cube-map-far`'s.
+            Scene base = loadScene(lab.scenePath("cube-map"));
+            if (o.quick) resize(base, 48);
+            for (float k : kCubeScales) {
+                Scene scene = base;
+                for (PictureDesc& p : scene.pictures) p.origin *= k, p.width *= k, p.height *= k;
+                scene.params["diffGain"].value = 1;
+                for (int step : {7, 8}) {
+                    ShadingRow row = measure("parallax", scene, "cube-map", lab, programs, step, o);
+                    row.cubeSide = 8.0 * k;
+                    if (step == 8) {
+                        Scene floatScene = scene;
+                        floatScene.format = ColorFormat::RGBA32F;
+                        floatScene.background = glm::vec4(0, 0, 0, 1);  // off the sphere: no difference
+                        differenceSteps(renderScene(floatScene, lab, programs, 9), row.parallaxRmse,
+                                        row.parallaxLargest);
+                    }
+                    rows.push_back(row);
+                }
+            }
+        }
         if (id == "04-diamond") {
             // The bounces step on its own scene: each count against the
             // reference at the same count (the solution's arithmetic), and
@@ -117,53 +166,13 @@ std::vector<ShadingRow> runShadingExperiments(const ShadingOptions& o) {
                 row.convergedBounces = converged.bouncesTaken, row.trapped = converged.trapped;
                 rows.push_back(row);
             }
-        }
-        if (id == "03-mirror") {
-            // The cube map against the six hung pictures, the cube of
-            // pictures growing about the sphere. The cube map looks r up
-            // alone, the hung pictures where p + s r meets them: step 9's
-            // difference at gain 1 is that parallax. Step 7 draws the hung
-            // pictures alone, step 8 both (so the cube map's own cost is the
-            // difference of the two). Side 800 is `cube-map-far`'s.
-            Scene base = loadScene(lab.scenePath("cube-map"));
-            if (o.quick) resize(base, 48);
-            for (float k : {1.0f, 2.0f, 4.0f, 16.0f, 100.0f}) {
-                Scene scene = base;
-                for (PictureDesc& p : scene.pictures) p.origin *= k, p.width *= k, p.height *= k;
-                scene.params["diffGain"].value = 1;
-                for (int step : {7, 8}) {
-                    ShadingRow row = measure("parallax", scene, "cube-map", lab, programs, step, o);
-                    row.cubeSide = 8.0 * k;
-                    if (step == 8) {
-                        Scene floatScene = scene;
-                        floatScene.format = ColorFormat::RGBA32F;
-                        floatScene.background = glm::vec4(0, 0, 0, 1);  // off the sphere: no difference
-                        Image difference = renderScene(floatScene, lab, programs, 9);
-                        double sum = 0;
-                        float rgb[3];
-                        for (int y = 0; y < difference.height; ++y)
-                            for (int x = 0; x < difference.width; ++x) {
-                                difference.get(x, y, rgb, 3);
-                                for (float c : rgb) {
-                                    double d = std::clamp(double(c), 0.0, 1.0) * 255;
-                                    sum += d * d;
-                                    row.parallaxLargest = std::max(row.parallaxLargest, int(std::lround(d)));
-                                }
-                            }
-                        row.parallaxRmse = std::sqrt(sum / (3.0 * difference.width * difference.height));
-                    }
-                    rows.push_back(row);
-                }
-            }
-        }
-        if (id == "04-diamond") {
             // Schlick against the exact Fresnel equations, each timed and
             // both against a reference weighed by the exact ones, on both
             // sides of the interface: light entering the stone (`fresnel`)
             // and leaving a bubble's denser medium (`bubble`).
             std::string copy = (std::filesystem::temp_directory_path() / "texmap-bench-exact-fresnel.glsl").string();
             ProgramCache exact(exactFresnelFiles(lab, copy));
-            for (const char* name : {"fresnel", "bubble"}) {
+            for (const char* name : kFresnelScenes) {
                 Scene scene = loadScene(lab.scenePath(name));
                 if (o.quick) resize(scene, 48);
                 rows.push_back(measure("fresnel-schlick", scene, name, lab, programs, 5, o, {-1, -1, 1}));
@@ -224,6 +233,17 @@ std::vector<ShadingRow> parseShadingCsv(const std::string& csv, const std::strin
     return rows;
 }
 
+// The parallax rows at step 8 with the time of the hung pictures alone
+// (the step 7 row of the same cube).
+static std::vector<std::pair<const ShadingRow*, double>> parallaxWithHung(const std::vector<ShadingRow>& rows) {
+    std::vector<std::pair<const ShadingRow*, double>> out;
+    for (const ShadingRow& r : rows)
+        if (r.experiment == "parallax" && r.step == 8)
+            for (const ShadingRow& h : rows)
+                if (h.experiment == "parallax" && h.step == 7 && h.cubeSide == r.cubeSide) out.push_back({&r, h.ms});
+    return out;
+}
+
 std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
     if (rows.empty()) return "";
     std::string md =
@@ -258,14 +278,9 @@ std::string shadingMarkdown(const std::vector<ShadingRow>& rows) {
         "difference from the hung pictures (step 9 at gain 1) over the whole picture.\n\n"
         "| cube side | hung pictures ms | both ms | parallax RMSE | parallax largest |\n"
         "|---|---|---|---|---|\n";
-    for (const ShadingRow& r : rows)
-        if (r.experiment == "parallax" && r.step == 8) {
-            double hung = 0;
-            for (const ShadingRow& h : rows)
-                if (h.experiment == "parallax" && h.step == 7 && h.cubeSide == r.cubeSide) hung = h.ms;
-            md +=
-                format("| %g | %.2f | %.2f | %.2f | %d |\n", r.cubeSide, hung, r.ms, r.parallaxRmse, r.parallaxLargest);
-        }
+    for (auto [r, hung] : parallaxWithHung(rows))
+        md +=
+            format("| %g | %.2f | %.2f | %.2f | %d |\n", r->cubeSide, hung, r->ms, r->parallaxRmse, r->parallaxLargest);
     md +=
         "\n### Schlick against the exact Fresnel equations, and dispersion\n\n"
         "Every row against the reference of the better method (the exact equations' share; each channel its own "
@@ -303,11 +318,8 @@ std::string shadingPlots(const std::vector<ShadingRow>& rows, std::vector<std::p
             "unset y2tics\nunset y2label\nset autoscale y\n";
     }
     std::string parallax;
-    for (const ShadingRow& r : rows)
-        if (r.experiment == "parallax" && r.step == 8)
-            for (const ShadingRow& h : rows)
-                if (h.experiment == "parallax" && h.step == 7 && h.cubeSide == r.cubeSide)
-                    parallax += format("%g %.6g %.6g %.6g\n", r.cubeSide, r.parallaxRmse, h.ms, r.ms);
+    for (auto [r, hung] : parallaxWithHung(rows))
+        parallax += format("%g %.6g %.6g %.6g\n", r->cubeSide, r->parallaxRmse, hung, r->ms);
     if (!parallax.empty()) {
         data.push_back({"data/parallax.dat", parallax});
         gp +=

@@ -3,7 +3,6 @@
 // and expected values are the references' (autograder/reference/), or, in a
 // student copy, the visible cases export-student recorded.
 #include <cmath>
-#include <utility>
 
 #include "autograder/functions.h"
 #include "autograder/suites/code_textures.h"
@@ -39,10 +38,9 @@ const bool registered = [] {
                     [](const std::vector<Value>& in, const std::vector<double>& out) {
                         return out[0] >= 0 && out[0] < in[1].v[0];
                     }}};
-    for (auto [mode, name] : {std::pair{0x2901, "REPEAT"}, std::pair{0x8370, "MIRRORED_REPEAT"},
-                              std::pair{0x812F, "CLAMP_TO_EDGE"}, std::pair{0x812D, "CLAMP_TO_BORDER"}})
-        wrap.conditions.push_back({std::string("the mode is ") + name,
-                                   [mode = mode](const std::vector<Value>& in) { return in[2].v[0] == mode; }});
+    for (int mode : codes::kWraps)
+        wrap.conditions.push_back({"the mode is " + codes::wrapName(mode),
+                                   [mode](const std::vector<Value>& in) { return in[2].v[0] == mode; }});
     wrap.conditions.push_back({"i is negative", [](const std::vector<Value>& in) { return in[0].v[0] < 0; }});
     registerFunctionSuite(wrap);
     FunctionSuite nearest = samplerSuite(suite("L1.2", "vec4 sampleNearest" + args));

@@ -89,17 +89,18 @@ std::vector<OutputCheck> mirrorLaw() {
 
 // The hit p + s r of intersectApplied's (s, x, y): in the plane z = 0 of
 // picture space, at the x and y reported.
-glm::dvec4 hitInPicture(const std::vector<Value>& in, const std::vector<double>& out) {
-    glm::dmat4 toPicture;
+glm::dmat4 model2pictureOf(const std::vector<Value>& in) {
+    glm::dmat4 m;
     for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) toPicture[c][r] = in[2].v[size_t(4 * c + r)];
-    return toPicture * glm::dvec4(vec3Of(in[0]) + out[0] * vec3Of(in[1]), 1);
+        for (int r = 0; r < 4; ++r) m[c][r] = in[2].v[size_t(4 * c + r)];
+    return m;
+}
+glm::dvec4 hitInPicture(const std::vector<Value>& in, const std::vector<double>& out) {
+    return model2pictureOf(in) * glm::dvec4(vec3Of(in[0]) + out[0] * vec3Of(in[1]), 1);
 }
 // r'_z: how the ray runs along the picture's normal, in picture space.
 double towardsNormal(const std::vector<Value>& in) {
-    double z = 0;
-    for (int c = 0; c < 3; ++c) z += in[2].v[size_t(4 * c + 2)] * in[1].v[size_t(c)];
-    return z;
+    return (model2pictureOf(in) * glm::dvec4(vec3Of(in[1]), 0)).z;
 }
 double pictureScale(const std::vector<Value>& in, const std::vector<double>& out) {
     glm::dvec4 q = hitInPicture(in, out);

@@ -72,12 +72,13 @@ const OutputCheck kShare{
     "your share is outside [0, 1], and a share of the light never is", "",
     [](const std::vector<Value>&, const std::vector<double>& out) { return out[0] >= -1e-6 && out[0] <= 1 + 1e-6; }};
 
-// schlick(c, ratio) and fresnelExact(c, ratio): which side the light is on.
-std::vector<CaseCondition> sidesOfTheInterface() {
+// Which side of the interface the light is on, from the input `ratio`
+// (n_from / n_to) at position `at`.
+std::vector<CaseCondition> sidesOfTheInterface(size_t at) {
     return {{"ratio is above 1, the light inside the denser medium",
-             [](const std::vector<Value>& in) { return in[1].v[0] > 1; }},
+             [at](const std::vector<Value>& in) { return in[at].v[0] > 1; }},
             {"ratio is below 1, the light entering the denser medium",
-             [](const std::vector<Value>& in) { return in[1].v[0] < 1; }}};
+             [at](const std::vector<Value>& in) { return in[at].v[0] < 1; }}};
 }
 
 FunctionSuite suite(const char* task, const std::string& signature, const char* function = "",
@@ -94,9 +95,8 @@ const bool registered = [] {
     refract.conditions = {
         {"v is on the side n points away from (n . v < 0)",
          [=](const std::vector<Value>& in) { return vDotN(in) < 0; }},
-        {"v is on the side n points to (n . v > 0)", [=](const std::vector<Value>& in) { return vDotN(in) > 0; }},
-        {"ratio is above 1", [](const std::vector<Value>& in) { return in[2].v[0] > 1; }},
-        {"ratio is below 1", [](const std::vector<Value>& in) { return in[2].v[0] < 1; }}};
+        {"v is on the side n points to (n . v > 0)", [=](const std::vector<Value>& in) { return vDotN(in) > 0; }}};
+    for (CaseCondition& side : sidesOfTheInterface(2)) refract.conditions.push_back(std::move(side));
     registerFunctionSuite(refract);
     FunctionSuite sphere = suite("L4.2", "float sphereExitApplied(vec3 p, vec3 d)", "sphereExit", kSphereExitApplied);
     sphere.checks = {
@@ -113,7 +113,7 @@ const bool registered = [] {
     registerFunctionSuite(inside);
     FunctionSuite approximate = suite("L4.5", "float schlick(float c, float ratio)");
     approximate.checks = {kShare};
-    approximate.conditions = sidesOfTheInterface();
+    approximate.conditions = sidesOfTheInterface(1);
     registerFunctionSuite(approximate);
     FunctionSuite mix = suite("L4.6", "vec4 fresnelMix(vec4 stone, vec4 mirror, float reflected)");
     mix.checks = {{"your colour is not between the stone's and the mirror's in every channel", "",
@@ -127,7 +127,7 @@ const bool registered = [] {
     registerFunctionSuite(mix);
     FunctionSuite exact = suite("L4.7", "float fresnelExact(float c, float ratio)");
     exact.checks = {kShare};
-    exact.conditions = sidesOfTheInterface();
+    exact.conditions = sidesOfTheInterface(1);
     registerFunctionSuite(exact);
     registerFunctionSuite(suite("L4.8", "float diamondIndex(float lambda)"));
     return true;
