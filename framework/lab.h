@@ -47,9 +47,13 @@ struct Specialization {
 };
 
 struct LabParam {
+    // What the value means, for the window's widget: a switch is 0 or 1, a
+    // count a whole number; the uniform is a float either way.
+    enum class Kind { Real, Count, Switch };
     std::string name;  // uniform name and [params] key in scenes
     float lo = 0, hi = 1, value = 0;
     std::string help;
+    Kind kind = Kind::Real;
 };
 
 // Everything per object that a draw needs, computed once by the renderer.

@@ -20,8 +20,8 @@
 #include "framework/format.h"
 #include "framework/framebuffer.h"
 #include "framework/lab.h"
-#include "framework/panel_text.h"
 #include "framework/renderer.h"
+#include "framework/runner_panel.h"
 #include "framework/scene_panel.h"
 #include "framework/view_readout.h"
 #include "framework/window.h"
@@ -55,6 +55,33 @@ std::vector<std::string> sceneFiles(const Lab& lab) {
     return files;
 }
 
+// Frames to draw after anything changes: ImGui settles over two or three.
+constexpr int kSettleFrames = 3;
+
+// The scene's images: at its own size (as graded, and for the S key), and
+// at the size it fills the window, each with the comparison's beside it.
+struct Images {
+    std::unique_ptr<Framebuffer> mine, reference, large, largeReference;
+    void make(const Scene& s) {
+        mine = std::make_unique<Framebuffer>(s.width, s.height, s.format, s.depth);
+        reference = std::make_unique<Framebuffer>(s.width, s.height, s.format, s.depth);
+        large.reset(), largeReference.reset();  // made at the window's size when drawn
+    }
+};
+
+// How the picture is shown: keys C, D, P, H and the mouse's orbit.
+struct View {
+    std::unique_ptr<OrbitControl> orbit;
+    bool orbiting = false, moved = false;
+    bool showReference = false, showDifference = false, panel = true;
+    // By default the scene is drawn at the size it has on screen, sharp in a
+    // lecture hall; P shows it at its own size, pixel for pixel, as graded
+    // (a golden image, which has that size, is always compared that way).
+    bool pixelExact = false;
+    float gain = 8;
+    double lastX = 0, lastY = 0;
+};
+
 struct Runner {
     RunOptions options;
     const Lab& lab;
@@ -63,38 +90,28 @@ struct Runner {
     size_t sceneIndex = 0;
     std::unique_ptr<Scene> scene;
     std::unique_ptr<SceneRenderer> renderer;
-    std::unique_ptr<Framebuffer> image, referenceImage;
-    std::unique_ptr<ReloadingPrograms> program, reference;
-    std::unique_ptr<Texture> golden;  // where no solution is at hand
-    std::string goldenShown;          // "scene@step" of `golden`
+    std::unique_ptr<ReloadingPrograms> program, reference;  // reference: the solution, where there is one
+    std::unique_ptr<Texture> golden;                        // where there is no solution
+    std::string goldenShown;                                // "scene@step" of `golden`
+    Images images;
+    View view;
     Program present;
     std::unique_ptr<Mesh> square;
-    std::unique_ptr<OrbitControl> orbit;
-    bool orbiting = false, moved = false, showReference = false, showDifference = false, panel = true;
     // The G key's "GL calls" panel. Calls are recorded only while it is open:
     // opening it sets the scene up again, recorded.
     bool callsOpen = false, recordSetup = false;
     CallsPanel calls;
     ScenePanel scenePanel;  // pictures, light and meshes, edited in place
-    // Frames until the S key's screenshot: two, so that a panel ImGui is
-    // still measuring (it hides an auto-sized window for a frame) is in it.
-    int screenshotIn = 0;
-    // Frames still to draw: input, a reload or a resize asks for a few (ImGui
-    // settles over two or three); with none left the loop only sleeps.
-    int framesToDraw = 3;
-    int lastWidth = 0, lastHeight = 0;
-    // By default the scene is drawn at the size it has on screen, sharp in a
-    // lecture hall; P shows it at its own size, pixel for pixel, as graded
-    // (a golden image, which has that size, is always compared that way).
-    bool pixelExact = false;
-    std::unique_ptr<Framebuffer> large, largeReference;
-    double lastX = 0, lastY = 0, frameMs = 0;
     // A measure of the picture shown, where a layer above adds one (lab 1's
     // error against its ground truth), and the scene's own draw time.
     std::unique_ptr<ViewReadout> readout;
-    double drawMs = 0;
     int step = 1;
-    float gain = 8;
+    // Frames still to draw (with none left the loop only sleeps), and frames
+    // until the S key's screenshot: two, so that a panel ImGui is still
+    // measuring (it hides an auto-sized window for a frame) is in it.
+    int framesToDraw = kSettleFrames, screenshotIn = 0;
+    int lastWidth = 0, lastHeight = 0;
+    double frameMs = 0, drawMs = 0;
     std::string lastError;
 
     Runner(const RunOptions& o, const Lab& l)
@@ -136,16 +153,16 @@ struct Runner {
         installInput();
     }
 
+    void redraw() { framesToDraw = kSettleFrames; }
+
     void loadCurrentScene(int wantedStep) {
         scene = std::make_unique<Scene>(loadScene(scenes[sceneIndex]));
         renderer = std::make_unique<SceneRenderer>(*scene, lab);
-        image = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
-        referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
-        orbit = std::make_unique<OrbitControl>(scene->camera);
-        moved = false;
+        images.make(*scene);
+        view.orbit = std::make_unique<OrbitControl>(scene->camera);
+        view.moved = false;
         step = lab.stepFor(*scene, std::clamp(wantedStep, 0, lab.lastStep()));
         goldenShown.clear();
-        large.reset(), largeReference.reset();  // another scene: its own size, format and depth
         scenePanel.reset(*scene);
         recordSetup = callsOpen;
     }
@@ -168,15 +185,6 @@ struct Runner {
         }
     }
 
-    // After the scene panel changed a mesh: the images made again too, since
-    // the depth buffer may have come or gone.
-    void remakeForEditedMesh() {
-        reapplySamplers(remakeRenderer());
-        image = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
-        referenceImage = std::make_unique<Framebuffer>(scene->width, scene->height, scene->format, scene->depth);
-        large.reset(), largeReference.reset();
-    }
-
     // The scene's textures and meshes made again, and drawn once, with the
     // calls recorded; the menu's sampler changes so far are made again after.
     void recordSceneSetup() {
@@ -185,7 +193,7 @@ struct Runner {
         {
             RecordGlCalls recording(setup);
             chosen = remakeRenderer();
-            renderScene(*program, *image);
+            renderScene(*program, *images.mine);
         }
         calls.setup(setup);
         {
@@ -194,6 +202,27 @@ struct Runner {
         }
         if (!changes.calls.empty()) calls.changed(changes);
         std::printf("GL calls for %s:\n%s", stem().c_str(), calls.text().c_str());
+    }
+
+    // What the panel asked for, done between frames.
+    void apply(const PanelRequests& asked) {
+        for (const auto& [name, s] : asked.samplerSets) {
+            GlCallLog changes;
+            std::optional<RecordGlCalls> recording;
+            if (callsOpen) recording.emplace(changes);
+            renderer->setSampler(name, s);
+            recording.reset();
+            if (callsOpen) {
+                calls.changed(changes);
+                std::printf("GL calls for %s, after the menu change:\n%s", stem().c_str(), calls.text().c_str());
+            }
+        }
+        if (asked.meshEdited) {
+            // The images too, since the depth buffer may have come or gone.
+            reapplySamplers(remakeRenderer());
+            images.make(*scene);
+        }
+        if (asked.scene >= 0) sceneIndex = size_t(asked.scene), loadCurrentScene(0);
     }
 
     // The golden image of this scene at this step, where there is one and no
@@ -211,43 +240,51 @@ struct Runner {
         golden = std::make_unique<Texture>(createTexture(loadImage(path), ImageRows::FlipToGL, nearest));
     }
 
+    Comparison comparison() const {
+        return {reference ? Comparison::With::Solution : golden ? Comparison::With::Golden : Comparison::With::Nothing};
+    }
+
     void installInput() {
         window.onKey = [this](int key, int action, int) {
-            framesToDraw = 3;
+            redraw();
             if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
             if (key == GLFW_KEY_RIGHT) setStep(step + 1);
             if (key == GLFW_KEY_LEFT) setStep(step - 1);
             if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) setStep(key - GLFW_KEY_0);
-            if (key == GLFW_KEY_C) showReference = !showReference;
-            if (key == GLFW_KEY_D) showDifference = !showDifference;
+            if (key == GLFW_KEY_C) view.showReference = !view.showReference;
+            if (key == GLFW_KEY_D) view.showDifference = !view.showDifference;
             if (key == GLFW_KEY_S) screenshotIn = 2;
-            if (key == GLFW_KEY_R) orbit = std::make_unique<OrbitControl>(scene->camera), moved = false;
-            if (key == GLFW_KEY_H) panel = !panel;
-            if (key == GLFW_KEY_P) pixelExact = !pixelExact;
+            if (key == GLFW_KEY_R) view.orbit = std::make_unique<OrbitControl>(scene->camera), view.moved = false;
+            if (key == GLFW_KEY_H) view.panel = !view.panel;
+            if (key == GLFW_KEY_P) view.pixelExact = !view.pixelExact;
             if (key == GLFW_KEY_G) callsOpen = !callsOpen, recordSetup = callsOpen;
             if (key == GLFW_KEY_ESCAPE) window.close();
         };
         window.onMouseButton = [this](int button, int action, double x, double y) {
-            framesToDraw = 3;
-            orbiting = button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
-            lastX = x, lastY = y;
+            redraw();
+            view.orbiting =
+                button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+            view.lastX = x, view.lastY = y;
         };
         window.onCursor = [this](double x, double y) {
-            framesToDraw = 3;
-            if (orbiting && scene->hasCamera) orbit->drag(float(x - lastX), float(y - lastY)), moved = true;
-            lastX = x, lastY = y;
+            redraw();
+            if (view.orbiting && scene->hasCamera)
+                view.orbit->drag(float(x - view.lastX), float(y - view.lastY)), view.moved = true;
+            view.lastX = x, view.lastY = y;
         };
         window.onScroll = [this](double dy) {
-            framesToDraw = 3;
-            if (!ImGui::GetIO().WantCaptureMouse && scene->hasCamera) orbit->scroll(float(dy)), moved = true;
+            redraw();
+            if (!ImGui::GetIO().WantCaptureMouse && scene->hasCamera) view.orbit->scroll(float(dy)), view.moved = true;
         };
     }
 
     void setStep(int s) { step = std::clamp(s, 1, lab.lastStep()); }
+    Camera camera() const { return view.moved ? view.orbit->camera() : scene->camera; }
+    std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
     // Everything the picture at the scene's size depends on, for the readout.
     std::string shownKey() const {
-        Camera c = moved ? orbit->camera() : scene->camera;
+        Camera c = camera();
         std::string key = stem() + format("|%d|%d|%d|%.9g %.9g %.9g|%.9g %.9g %.9g|%.9g", step, program->builds(),
                                           int(program->error().empty()), c.eye.x, c.eye.y, c.eye.z, c.target.x,
                                           c.target.y, c.target.z, c.fovyDegrees);
@@ -261,19 +298,17 @@ struct Runner {
     }
 
     ViewShown shown() const {
-        ViewShown v{*scene, step, renderer->params(), image->read()};
-        v.scene.camera = moved ? orbit->camera() : scene->camera;
+        ViewShown v{*scene, step, renderer->params(), images.mine->read()};
+        v.scene.camera = camera();
         for (TextureDesc& t : v.scene.textures) t.sampler = renderer->sampler(t.name);
         return v;
     }
-
-    std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
     // The scene image at its own size, and the whole window as it is on
     // screen (panel and any error banner included).
     void screenshot(int width, int height) {
         std::string base = options.screenshotDir + "/texmap-" + lab.id + "-" + stem() + "-step" + std::to_string(step);
-        saveImage(image->read(), base + ".png");
+        saveImage(images.mine->read(), base + ".png");
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         saveImage(readPixels(width, height), base + "-window.png");
         std::printf("screenshot: %s.png (and -window.png)\n", base.c_str());
@@ -285,8 +320,7 @@ struct Runner {
         Program* program = p.program(renderer->defines(step));
         if (!program) return false;
         target.bind();
-        Camera camera = moved ? orbit->camera() : scene->camera;
-        renderer->draw(*program, step, camera, target.width(), target.height());
+        renderer->draw(*program, step, camera(), target.width(), target.height());
         return true;
     }
 
@@ -296,121 +330,39 @@ struct Runner {
         w = std::max(1, int(float(scene->width) * scale)), h = std::max(1, int(float(scene->height) * scale));
     }
 
-    bool drawsLarge() const { return !pixelExact && !((showReference || showDifference) && !reference && golden); }
+    // A golden image has the scene's size: compared with it, so is the scene.
+    bool drawsLarge(const Comparison& c) const {
+        bool comparing = view.showReference || view.showDifference;
+        return !view.pixelExact && !(comparing && c.with == Comparison::With::Golden);
+    }
 
-    void renderLarge(int width, int height) {
+    // Yours at the scene's size always (the S key's screenshot, the
+    // readout); at the window's size, and the solution at whichever size is
+    // shown, only where shown.
+    void renderImages(const Comparison& c, int width, int height) {
+        auto drawStart = std::chrono::steady_clock::now();
+        renderScene(*program, *images.mine);
+        if (readout->active()) {
+            glFinish();  // the draw's own time, for the readout
+            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
+            drawMs = drawMs == 0 ? ms : drawMs * 0.8 + ms * 0.2;
+        }
+        const bool comparing = c.with == Comparison::With::Solution && (view.showReference || view.showDifference);
+        if (!drawsLarge(c)) {
+            if (comparing) renderScene(*reference, *images.reference);
+            return;
+        }
         int w, h;
         letterbox(width, height, w, h);
-        if (!large || large->width() != w || large->height() != h) {
-            large = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
-            largeReference = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
+        if (!images.large || images.large->width() != w || images.large->height() != h) {
+            images.large = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
+            images.largeReference = std::make_unique<Framebuffer>(w, h, scene->format, scene->depth);
         }
-        renderScene(*program, *large);
-        if (reference && (showReference || showDifference)) renderScene(*reference, *largeReference);
+        renderScene(*program, *images.large);
+        if (comparing) renderScene(*reference, *images.largeReference);
     }
 
-    // A compile error comes first: over the dimmed last good image, a banner
-    // with file:line: message, across the top of the window.
-    void drawErrorBanner(int width, int height) {
-        if (program->error().empty()) return;
-        ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), ImVec2(float(width), float(height)),
-                                                      IM_COL32(0, 0, 0, 150));
-        ImGui::SetNextWindowPos(ImVec2(float(width) * 0.5f, 8), ImGuiCond_Always, ImVec2(0.5f, 0));
-        ImGui::SetNextWindowSizeConstraints(ImVec2(float(width) * 0.5f, 0), ImVec2(float(width) - 16, float(height)));
-        ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.08f, 0.08f, 0.95f));
-        beginPanel("compile error", nullptr,
-                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs,
-                   options.lecture);
-        ImGui::PushTextWrapPos(float(width) - 40);
-        ImGui::TextUnformatted("Not compiled: the image is the last one that did.");
-        ImGui::TextUnformatted(program->error().c_str());
-        ImGui::PopTextWrapPos();
-        endPanel(options.lecture);
-        ImGui::PopStyleColor();
-    }
-
-    void drawPanel(int height) {
-        const float width = options.lecture ? 560.0f : 360.0f;
-        ImGui::SetNextWindowPos(ImVec2(8, program->error().empty() ? 8.0f : float(height) * 0.35f), ImGuiCond_Always);
-        ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, float(height) - 16));
-        beginPanel(lab.id.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize, options.lecture);
-        if (!program->error().empty()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
-            ImGui::TextWrapped("%s", program->error().c_str());
-            ImGui::PopStyleColor();
-            ImGui::Separator();
-        }
-        if (drawsLarge() && large)
-            ImGui::TextWrapped("%.2f ms/frame at %dx%d (P: %dx%d, as graded)", frameMs, large->width(), large->height(),
-                               scene->width, scene->height);
-        else
-            ImGui::TextWrapped("%.2f ms/frame at %dx%d, as graded (P: fill the window)", frameMs, scene->width,
-                               scene->height);
-        if (readout->active())
-            ImGui::TextWrapped("%.2f ms to draw at %dx%d (glFinish). %s", drawMs, scene->width, scene->height,
-                               readout->text().c_str());
-        ImGui::TextWrapped("Step %d/%d: %s", step, lab.lastStep(), lab.steps[size_t(step - 1)].title.c_str());
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("%s", lab.steps[size_t(step - 1)].note.c_str());
-        ImGui::PopStyleColor();
-        ImGui::SliderInt("step", &step, 1, lab.lastStep());
-        if (ImGui::BeginCombo("scene", stem().c_str())) {
-            for (size_t i = 0; i < scenes.size(); ++i)
-                if (ImGui::Selectable(fs::path(scenes[i]).stem().c_str(), i == sceneIndex) && i != sceneIndex) {
-                    sceneIndex = i;
-                    loadCurrentScene(0);
-                }
-            ImGui::EndCombo();
-        }
-        for (const LabParam& p : lab.params)
-            ImGui::SliderFloat(p.name.c_str(), &renderer->params()[p.name], p.lo, p.hi);
-        for (const TextureDesc& t : scene->textures)
-            if (t.cube.empty()) drawSamplerMenu(t.name);  // a cube map keeps its own (SceneRenderer::setSampler)
-        if (scenePanel.draw(*scene)) remakeForEditedMesh();
-        ImGui::Separator();
-        const char* against = reference ? "solution" : golden ? "golden image" : "nothing (no solution or golden here)";
-        ImGui::TextWrapped("C: show %s   D: difference   G: GL calls", against);
-        const char* mine = options.solution ? "the solution" : "yours";
-        ImGui::Text("showing: %s%s", showReference && (reference || golden) ? against : mine,
-                    showDifference ? " (difference)" : "");
-        if (showDifference) ImGui::SliderFloat("gain", &gain, 1, 64);
-        endPanel(options.lecture);
-    }
-
-    void drawSamplerMenu(const std::string& name) {
-        if (!ImGui::TreeNode(name.c_str())) return;
-        Sampler s = renderer->sampler(name), before = s;
-        auto combo = [](const char* label, GLenum& value, std::initializer_list<GLenum> choices, auto nameOf) {
-            if (!ImGui::BeginCombo(label, nameOf(value))) return;
-            for (GLenum c : choices)
-                if (ImGui::Selectable(nameOf(c), c == value)) value = c;
-            ImGui::EndCombo();
-        };
-        combo("min filter", s.minFilter,
-              {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
-               GL_LINEAR_MIPMAP_LINEAR},
-              filterName);
-        combo("mag filter", s.magFilter, {GL_NEAREST, GL_LINEAR}, filterName);
-        std::initializer_list<GLenum> wraps = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
-        combo("wrap s", s.wrapS, wraps, wrapName);
-        combo("wrap t", s.wrapT, wraps, wrapName);
-        ImGui::SliderFloat("anisotropy", &s.anisotropy, 1, std::max(1.0f, maxAnisotropy()));
-        ImGui::SliderFloat("LOD bias", &s.lodBias, -4, 4);
-        if (std::memcmp(&s, &before, sizeof s) != 0) {
-            GlCallLog changes;
-            std::optional<RecordGlCalls> recording;
-            if (callsOpen) recording.emplace(changes);
-            renderer->setSampler(name, s);
-            recording.reset();
-            if (callsOpen) {
-                calls.changed(changes);
-                std::printf("GL calls for %s, after the menu change:\n%s", stem().c_str(), calls.text().c_str());
-            }
-        }
-        ImGui::TreePop();
-    }
-
-    void presentImage(int width, int height) {
+    void presentImage(const Comparison& c, int width, int height) {
         int w, h;
         letterbox(width, height, w, h);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -420,21 +372,84 @@ struct Runner {
         glViewport((width - w) / 2, (height - h) / 2, w, h);
         glDisable(GL_DEPTH_TEST);
         present.use();
-        const bool big = drawsLarge();
-        GLuint mine = big ? large->colorTexture() : image->colorTexture();
-        GLuint theirs = big ? largeReference->colorTexture() : referenceImage->colorTexture();
-        GLuint shown = showReference && reference ? theirs : showReference && golden ? golden->id() : mine;
-        GLuint other = reference ? theirs : golden ? golden->id() : mine;
+        const bool big = drawsLarge(c);
+        GLuint mine = (big ? images.large : images.mine)->colorTexture();
+        GLuint theirs = c.with == Comparison::With::Solution
+                            ? (big ? images.largeReference : images.reference)->colorTexture()
+                        : c.with == Comparison::With::Golden ? golden->id()
+                                                             : mine;
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, shown);
+        glBindTexture(GL_TEXTURE_2D, view.showReference ? theirs : mine);
         glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, other);
+        glBindTexture(GL_TEXTURE_2D, theirs);
         glActiveTexture(GL_TEXTURE0);
         present.set("image", 0);
         present.set("reference", 1);
-        present.set("difference", showDifference ? 1 : 0);
-        present.set("gain", gain);
+        present.set("difference", view.showDifference ? 1 : 0);
+        present.set("gain", view.gain);
         square->draw();
+    }
+
+    std::string timingText(const Comparison& c) const {
+        std::string t = drawsLarge(c) && images.large
+                            ? format("%.2f ms/frame at %dx%d (P: %dx%d, as graded)", frameMs, images.large->width(),
+                                     images.large->height(), scene->width, scene->height)
+                            : format("%.2f ms/frame at %dx%d, as graded (P: fill the window)", frameMs, scene->width,
+                                     scene->height);
+        if (readout->active())
+            t += format("\n%.2f ms to draw at %dx%d (glFinish). %s", drawMs, scene->width, scene->height,
+                        readout->text().c_str());
+        return t;
+    }
+
+    // The panels, in an ImGui frame; what the side panel asked for is done after.
+    void drawUi(const Comparison& c, int width, int height) {
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        drawErrorBanner(program->error(), width, height, options.lecture);
+        PanelRequests asked;
+        if (view.panel) {
+            PanelView pv{lab,
+                         *scene,
+                         *renderer,
+                         scenePanel,
+                         scenes,
+                         sceneIndex,
+                         step,
+                         view.gain,
+                         program->error(),
+                         timingText(c),
+                         c,
+                         view.showReference,
+                         view.showDifference,
+                         options.solution,
+                         options.lecture};
+            asked = drawRunnerPanel(pv, height);
+        }
+        if (callsOpen) calls.draw(width, options.lecture, &callsOpen);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        apply(asked);
+    }
+
+    // Files saved, the window resized, a measure come in: true if anything
+    // changed what the window shows.
+    bool changed(int width, int height) {
+        bool any = program->poll();
+        if (reference && reference->poll()) any = true;
+        if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, any = true;
+        // Only where a layer added a measure: the key is a string built each turn.
+        if (readout->active() && readout->update(shownKey(), [this] { return shown(); })) any = true;
+        return any;
+    }
+
+    void reportCompile(int buildsBefore) {
+        if (program->builds() != buildsBefore) std::printf("%s: compiled step %d\n", lab.id.c_str(), step);
+        if (program->error() == lastError) return;
+        lastError = program->error();
+        if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
+        redraw();
     }
 
     int loop() {
@@ -442,47 +457,19 @@ struct Runner {
             // Wakes for input at once, and four times a second to look for saved files.
             window.waitEvents(framesToDraw > 0 ? 0.0 : 0.25);
             auto start = std::chrono::steady_clock::now();
-            if (program->poll()) framesToDraw = 3;
-            if (reference && reference->poll()) framesToDraw = 3;
             int width, height;
             window.framebufferSize(width, height);
-            if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, framesToDraw = 3;
-            // Only where a layer added a measure: the key is a string built each turn.
-            if (readout->active() && readout->update(shownKey(), [this] { return shown(); })) framesToDraw = 2;
+            if (changed(width, height)) redraw();
             if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
             framesToDraw--;
             updateGolden();
             if (recordSetup) recordSetup = false, recordSceneSetup();
+            const Comparison c = comparison();
             int builds = program->builds();
-            auto drawStart = std::chrono::steady_clock::now();
-            renderScene(*program, *image);
-            if (readout->active()) {
-                glFinish();  // the draw's own time, for the readout
-                double ms =
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
-                drawMs = drawMs == 0 ? ms : drawMs * 0.8 + ms * 0.2;
-            }
-            // The solution at the scene's size only where that size is shown;
-            // yours always, for the S key's screenshot.
-            if (drawsLarge())
-                renderLarge(width, height);
-            else if (reference)
-                renderScene(*reference, *referenceImage);
-            if (program->builds() != builds) std::printf("%s: compiled step %d\n", lab.id.c_str(), step);
-            if (program->error() != lastError) {
-                lastError = program->error();
-                if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
-                framesToDraw = 3;
-            }
-            presentImage(width, height);
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ImGui::NewFrame();
-            drawErrorBanner(width, height);
-            if (panel) drawPanel(height);
-            if (callsOpen) calls.draw(width, options.lecture, &callsOpen);
-            ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            renderImages(c, width, height);
+            reportCompile(builds);
+            presentImage(c, width, height);
+            drawUi(c, width, height);
             // After the panel is drawn and before the swap: the window shot shows what is on screen.
             if (screenshotIn > 0 && --screenshotIn == 0) screenshot(width, height);
             window.swapBuffers();

@@ -25,7 +25,7 @@ Lab makeLab() {
         {"Difference, amplified", "black where you agree with the hardware", {"tex1"}},
     };
     lab.params = {
-        {"useTex2", 0, 1, 0, "multiply by tex2 as the lecture's shader does"},
+        {"useTex2", 0, 1, 0, "multiply by tex2 as the lecture's shader does", LabParam::Kind::Switch},
         {"diffGain", 1, 64, 8, "amplification of the difference view"},
         {"split", 0, 1, 0.5f, "where the side-by-side view splits"},
     };

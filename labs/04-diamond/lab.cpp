@@ -77,9 +77,12 @@ Lab makeLab() {
     };
     lab.params = {
         {"index", 0.5f, 4, 2.4f, "the stone's index of refraction (light is that many times slower inside)"},
-        {"bounces", 0, float(kMostBounces), 4, "how often a ray may reflect inside (steps 4, 5 and 7)"},
-        {"fresnel", 0, 1, 1, "step 7: 1 weighs the mirror by Schlick, 0 shows the stone alone"},
-        {"dispersion", 0, 1, 1, "step 7: 1 gives each channel its own index of diamond, 0 uses `index`"},
+        {"bounces", 0, float(kMostBounces), 4, "how often a ray may reflect inside (steps 4, 5 and 7)",
+         LabParam::Kind::Count},
+        {"fresnel", 0, 1, 1, "step 7: on weighs the mirror by Schlick, off shows the stone alone",
+         LabParam::Kind::Switch},
+        {"dispersion", 0, 1, 1, "step 7: on gives each channel its own index of diamond, off uses `index`",
+         LabParam::Kind::Switch},
         {"diffGain", 1, 64, 8, "amplification of the Schlick-against-exact view"},
     };
     lab.setUniforms = setUniforms;
