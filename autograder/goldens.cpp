@@ -84,13 +84,11 @@ static void writeMistakeSignatures(const Lab& lab, const TestPlan& plan, int& co
             }
             const FunctionSuite* suite = findFunctionSuite(lab.id, t.name);
             if (!suite) throw Error(where(plan.path, t.line) + "no function suite '" + t.name + "'");
-            std::vector<FunctionCase> cases = suite->cases();
             // As the grader runs it: with the course's own versions of the
             // other functions it calls, so a mistake shows in its own test.
             std::vector<std::string> isolatedFrom;
             Program probe = isolatedProbe(lab, plan, *suite, dir.string(), isolatedFrom);
-            std::vector<Outputs> out = runProbe(*suite, probe, cases);
-            FunctionCheck check = checkOutputs(*suite, cases, out, t.tolerance);
+            const auto& [cases, out, check] = runSuite(*suite, probe, t.tolerance);
             if (!check.wrong) continue;
             sig["functions"][t.name] = recordWrongOutputs(out, check);
             sig["fails"].push_back(t.id());

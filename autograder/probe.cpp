@@ -199,4 +199,11 @@ std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const 
     return out;
 }
 
+SuiteRun runSuite(const FunctionSuite& suite, Program& probe, double tolerance) {
+    SuiteRun run{suite.cases(), {}, {}};
+    run.outputs = runProbe(suite, probe, run.cases);
+    run.check = checkOutputs(suite, run.cases, run.outputs, tolerance);
+    return run;
+}
+
 }  // namespace texmap

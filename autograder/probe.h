@@ -27,4 +27,13 @@ Program compileProbe(const FunctionSuite& suite, std::vector<ShaderFile> functio
 // Draws one pixel per case and returns each case's outputs.
 std::vector<Outputs> runProbe(const FunctionSuite& suite, Program& probe, const std::vector<FunctionCase>& cases);
 
+// A suite's cases run through a compiled probe and checked: what the grader
+// scores, `texmap goldens` records of a mistake, and the bench times.
+struct SuiteRun {
+    std::vector<FunctionCase> cases;
+    std::vector<Outputs> outputs;
+    FunctionCheck check;
+};
+SuiteRun runSuite(const FunctionSuite& suite, Program& probe, double tolerance);
+
 }  // namespace texmap

@@ -369,13 +369,14 @@ class Worker {
             compileProbe(lab_, *suite, shaderDir_);  // as above: a program the driver rejects too is a compile error
             return result(s, Verdict::Refused, s.name + ": " + blocked);
         }
-        std::vector<FunctionCase> cases = suite->cases();
         auto early = probes_.find(suite->name());
         std::vector<std::string> isolatedFrom;
         Program probe = early != probes_.end() ? std::move(early->second) : probeFor(*suite, isolatedFrom);
         if (early != probes_.end()) isolatedFrom = isolated_[suite->name()];
-        std::vector<Outputs> outputs = runProbe(*suite, probe, cases);
-        FunctionCheck check = checkOutputs(*suite, cases, outputs, s.tolerance);
+        SuiteRun run = runSuite(*suite, probe, s.tolerance);
+        const std::vector<FunctionCase>& cases = run.cases;
+        const std::vector<Outputs>& outputs = run.outputs;
+        FunctionCheck& check = run.check;
         if (std::string rule = hardwareRule(*suite);
             !rule.empty() && check.wrong && callsTheHardware(*suite, probe, cases, outputs))
             return result(s, Verdict::Fail,

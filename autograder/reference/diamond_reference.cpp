@@ -130,88 +130,64 @@ struct Stone {
 
 StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step,
                                StoneReference reference) {
-    if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
     SceneRenderer renderer(scene, lab);
     if (step == 6) renderer.params()["diffGain"] = 1;
-    const int w = scene.width, h = scene.height;
-    ReferenceRenders rendered = renderForReference(renderer, programs, scene, step);
-    const Image &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
-                &shownFloat = rendered.shownFloat;
-
-    const ObjectDesc& object = scene.objects[0];
-    dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
-    dmat4 world2eye(scene.hasCamera ? scene.camera.world2eye() : glm::mat4(1));
-    dvec3 eye(world2model * glm::inverse(world2eye)[3]);
+    const ReferenceSetup setup = setUpReference(renderer, programs, scene, step);
     const auto& params = renderer.params();
     const double index = params.at("index"), gain = params.at("diffGain");
     const bool fresnelOn = step == 5 || (step == 7 && params.at("fresnel") >= 0.5f);
     const bool dispersion =
         step == 7 && (reference.dispersion >= 0 ? reference.dispersion > 0 : params.at("dispersion") >= 0.5f);
     const bool exactShare = reference.exactFresnel > 0;
-    std::vector<PictureRef> pictures = picturesOf(scene, model2world);
+    const std::vector<PictureRef>& pictures = setup.pictures;
+    const std::string& mesh = scene.objects[0].mesh;
     Stone stone;
-    stone.faceted = object.mesh != "sphere" && object.mesh != "coarse-sphere";
-    if (stone.faceted) stone.facets = facetsOf(object.mesh);
+    stone.faceted = mesh != "sphere" && mesh != "coarse-sphere";
+    if (stone.faceted) stone.facets = facetsOf(mesh);
     stone.bounces = step == 3 ? 0 : reference.bounces >= 0 ? reference.bounces : int(std::lround(params.at("bounces")));
     stone.pictures = &pictures;
 
     StoneCheck check;
-    float pv[4], nv[4], got[4], gotFloat[4];
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            position.get(i, j, pv, 4);
-            if (pv[3] != 2.0f) continue;  // the background
-            normal.get(i, j, nv, 4);
-            shown.get(i, j, got, 4);
-            shownFloat.get(i, j, gotFloat, 4);
-            for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
-            dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2])), v = unit(eye - p);
-            const double c = glm::dot(n, v);
-            bool doubtful = false, trapped = false;
-            int taken = 0;
-            dvec4 want(0, 0, 0, 1), exact(0, 0, 0, 1);
-            if (step == 1) want = dvec4(0.5 + 0.5 * refracted(v, n, 1 / index, doubtful), 1);
-            if (step == 2)
-                want = nearestPicture(pictures, p, refracted(v, n, 1 / index, doubtful), kBackground, doubtful);
-            if (step == 6)
-                want = dvec4(dvec3(std::min(std::fabs(schlick(c, 1 / index) - fresnel(c, 1 / index)) * gain, 1.0)), 1);
-            if (step >= 3 && step != 6) {
-                dvec4 mirror = fresnelOn ? nearestPicture(pictures, p, 2 * c * n - v, kBackground, doubtful) : dvec4(0);
-                auto weighed = [&](double eta, bool exactly) {
-                    dvec4 through = stone.through(p, n, v, eta, doubtful, taken, trapped);
-                    if (!fresnelOn) return through;
-                    double r = exactly || exactShare ? fresnel(c, 1 / eta) : schlick(c, 1 / eta);
-                    return through * (1 - r) + mirror * r;
-                };
-                for (bool exactly : {false, true}) {
-                    dvec4& out = exactly ? exact : want;
-                    if (!dispersion) {
-                        out = weighed(index, exactly);
-                        continue;
-                    }
-                    const double lambda[3] = {0.65, 0.55, 0.45};
-                    for (int ch = 0; ch < 3; ++ch) out[ch] = weighed(peterIndex(lambda[ch]), exactly)[ch];
-                    out.a = 1;
+    compareCoveredPixels(setup, check, [&](const CoveredPixel& px, dvec4& want) {
+        const dvec3 p = px.p, n = px.n, v = px.v;
+        const double c = glm::dot(n, v);
+        bool doubtful = false, trapped = false;
+        int taken = 0;
+        dvec4 exact(0, 0, 0, 1);
+        if (step == 1) want = dvec4(0.5 + 0.5 * refracted(v, n, 1 / index, doubtful), 1);
+        if (step == 2) want = nearestPicture(pictures, p, refracted(v, n, 1 / index, doubtful), kBackground, doubtful);
+        if (step == 6)
+            want = dvec4(dvec3(std::min(std::fabs(schlick(c, 1 / index) - fresnel(c, 1 / index)) * gain, 1.0)), 1);
+        if (step >= 3 && step != 6) {
+            dvec4 mirror = fresnelOn ? nearestPicture(pictures, p, 2 * c * n - v, kBackground, doubtful) : dvec4(0);
+            auto weighed = [&](double eta, bool exactly) {
+                dvec4 through = stone.through(p, n, v, eta, doubtful, taken, trapped);
+                if (!fresnelOn) return through;
+                double r = exactly || exactShare ? fresnel(c, 1 / eta) : schlick(c, 1 / eta);
+                return through * (1 - r) + mirror * r;
+            };
+            for (bool exactly : {false, true}) {
+                dvec4& out = exactly ? exact : want;
+                if (!dispersion) {
+                    out = weighed(index, exactly);
+                    continue;
                 }
+                const double lambda[3] = {0.65, 0.55, 0.45};
+                for (int ch = 0; ch < 3; ++ch) out[ch] = weighed(peterIndex(lambda[ch]), exactly)[ch];
+                out.a = 1;
             }
-            if (doubtful) {
-                check.masked++;
-                continue;
-            }
-            check.pixels++;
-            check.bouncesTaken = std::max(check.bouncesTaken, taken);
-            check.trapped += trapped;
-            int worst = stepsOff(want, got, gotFloat);
-            // Schlick's image against the exact equations', in the same 8-bit steps.
-            if (fresnelOn && step != 6)
-                for (int k = 0; k < 4; ++k)
-                    check.schlickVsExactSteps = std::max(
-                        check.schlickVsExactSteps, int(std::fabs(std::round(std::clamp(want[k], 0.0, 1.0) * 255) -
-                                                                 std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
-            check.worstSteps = std::max(check.worstSteps, worst);
-            check.overOne += worst > 1;
-            check.sumSteps += floatStepsOff(want, gotFloat);
         }
+        if (doubtful) return false;
+        check.bouncesTaken = std::max(check.bouncesTaken, taken);
+        check.trapped += trapped;
+        // Schlick's image against the exact equations', in the same 8-bit steps.
+        if (fresnelOn && step != 6)
+            for (int k = 0; k < 4; ++k)
+                check.schlickVsExactSteps = std::max(check.schlickVsExactSteps,
+                                                     int(std::fabs(std::round(std::clamp(want[k], 0.0, 1.0) * 255) -
+                                                                   std::round(std::clamp(exact[k], 0.0, 1.0) * 255))));
+        return true;
+    });
     return check;
 }
 

@@ -43,80 +43,54 @@ const double kSurfaceGrey = 0.08;               // common.glsl's SURFACE_GREY
 }  // namespace
 
 ShadingCheck checkMirrorShading(const Scene& scene, const Lab& lab, ProgramCache& programs, int step) {
-    if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
     SceneRenderer renderer(scene, lab);
     // Step 9 is compared unamplified: at its gain most of it would be clipped to 1.
     if (step == 9) renderer.params()["diffGain"] = 1;
-    const int w = scene.width, h = scene.height;
-    ReferenceRenders rendered = renderForReference(renderer, programs, scene, step);
-    const Image &position = rendered.position, &normal = rendered.normal, &shown = rendered.shown,
-                &shownFloat = rendered.shownFloat;
-
-    // The scene in double, as lab.cpp sets it up in float.
-    const ObjectDesc& object = scene.objects[0];
-    dmat4 model2world(object.model2world), world2model = glm::inverse(model2world);
-    dmat4 world2eye(scene.hasCamera ? scene.camera.world2eye() : glm::mat4(1));
-    dvec3 eye(world2model * glm::inverse(world2eye)[3]);
+    const ReferenceSetup setup = setUpReference(renderer, programs, scene, step);
+    const dmat4& model2world = setup.model2world;
+    const std::vector<PictureRef>& pictures = setup.pictures;
     dvec3 light(0), lightColor(0);
     if (scene.light)
-        light = dvec3(world2model * dvec4(dvec3(scene.light->position), 1)), lightColor = scene.light->color;
+        light = dvec3(glm::inverse(model2world) * dvec4(dvec3(scene.light->position), 1)),
+        lightColor = scene.light->color;
     // The lab's defaults and the scene's values, as the renderer set them.
     const double shininess = renderer.params().at("shininess"), split = renderer.params().at("split"),
                  gain = renderer.params().at("diffGain");
     std::vector<Texels> cubeFaces;  // none: a scene without the cube map reads black at steps 8 and 9
     if (const TextureDesc* cube = scene.texture("cubeMap"); step >= 8 && cube && cube->cube.size() == 6)
         for (const std::string& face : cube->cube) cubeFaces.push_back(texelsOf(scene, face));
-    std::vector<PictureRef> pictures = picturesOf(scene, model2world);
 
     ShadingCheck check;
-    float pv[4], nv[4], got[4], gotFloat[4];
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            position.get(i, j, pv, 4);
-            if (pv[3] != 2.0f) continue;  // the background
-            normal.get(i, j, nv, 4);
-            shown.get(i, j, got, 4);
-            shownFloat.get(i, j, gotFloat, 4);
-            for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
-            dvec3 p(pv[0], pv[1], pv[2]), n = unit(dvec3(nv[0], nv[1], nv[2]));
-            dvec3 v = unit(eye - p);
-            dvec3 highlight(0);
-            if (step == 2 || step == 6) {
-                dvec3 l = unit(light - p);
-                double nl = glm::dot(n, l);
-                if (nl > 0) highlight = lightColor * std::pow(std::max(glm::dot(2 * nl * n - l, v), 0.0), shininess);
-            }
-            dvec3 r = 2 * glm::dot(n, v) * n - v;
-            dvec4 want(0, 0, 0, 1);
-            bool doubtful = false;
-            if (step == 1) want = dvec4(0.5 + 0.5 * n, 1);
-            if (step == 2) want = dvec4(kSurfaceGrey + highlight, 1);
-            if (step == 3) want = dvec4(0.5 + 0.5 * r, 1);
-            if (step >= 4 && step <= 6) {
-                Hit hit = pictures.empty() ? Hit{} : intersect(pictures[0], p, r);
-                doubtful = hit.doubtful;
-                if (hit.s < 0)
-                    want = kBackground;
-                else
-                    want = step == 4 ? dvec4(hit.xy, 0, 1) : pictures[0].texels.bilinear(hit.xy);
-                if (step == 6) want += dvec4(highlight, 0);
-            }
-            if (step >= 7) want = nearestPicture(pictures, p, r, kBackground, doubtful);
-            if (step >= 8) {
-                dvec4 cube = cubeLookup(cubeFaces, glm::dmat3(model2world) * r, doubtful);
-                if (step == 8 && !(i + 0.5 < split * w)) want = cube;
-                if (step == 9) want = dvec4(glm::min(glm::abs(dvec3(want) - dvec3(cube)) * gain, dvec3(1)), 1);
-            }
-            if (doubtful) {
-                check.masked++;
-                continue;
-            }
-            check.pixels++;
-            int worst = stepsOff(want, got, gotFloat);
-            check.worstSteps = std::max(check.worstSteps, worst);
-            check.overOne += worst > 1;
-            check.sumSteps += floatStepsOff(want, gotFloat);
+    compareCoveredPixels(setup, check, [&](const CoveredPixel& px, dvec4& want) {
+        const dvec3 p = px.p, n = px.n, v = px.v;
+        dvec3 highlight(0);
+        if (step == 2 || step == 6) {
+            dvec3 l = unit(light - p);
+            double nl = glm::dot(n, l);
+            if (nl > 0) highlight = lightColor * std::pow(std::max(glm::dot(2 * nl * n - l, v), 0.0), shininess);
         }
+        dvec3 r = 2 * glm::dot(n, v) * n - v;
+        bool doubtful = false;
+        if (step == 1) want = dvec4(0.5 + 0.5 * n, 1);
+        if (step == 2) want = dvec4(kSurfaceGrey + highlight, 1);
+        if (step == 3) want = dvec4(0.5 + 0.5 * r, 1);
+        if (step >= 4 && step <= 6) {
+            Hit hit = pictures.empty() ? Hit{} : intersect(pictures[0], p, r);
+            doubtful = hit.doubtful;
+            if (hit.s < 0)
+                want = kBackground;
+            else
+                want = step == 4 ? dvec4(hit.xy, 0, 1) : pictures[0].texels.bilinear(hit.xy);
+            if (step == 6) want += dvec4(highlight, 0);
+        }
+        if (step >= 7) want = nearestPicture(pictures, p, r, kBackground, doubtful);
+        if (step >= 8) {
+            dvec4 cube = cubeLookup(cubeFaces, glm::dmat3(model2world) * r, doubtful);
+            if (step == 8 && !(px.i + 0.5 < split * scene.width)) want = cube;
+            if (step == 9) want = dvec4(glm::min(glm::abs(dvec3(want) - dvec3(cube)) * gain, dvec3(1)), 1);
+        }
+        return !doubtful;
+    });
     return check;
 }
 

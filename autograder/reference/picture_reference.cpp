@@ -102,6 +102,44 @@ ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& progr
             render("", ColorFormat::RGBA32F)};
 }
 
+ReferenceSetup setUpReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step) {
+    if (scene.objects.size() != 1) throw Error(where(scene.path) + "the reference handles one object per scene");
+    ReferenceSetup setup;
+    setup.model2world = dmat4(scene.objects[0].model2world);
+    dmat4 world2eye(scene.hasCamera ? scene.camera.world2eye() : glm::mat4(1));
+    setup.eye = dvec3(glm::inverse(setup.model2world) * glm::inverse(world2eye)[3]);
+    setup.pictures = picturesOf(scene, setup.model2world);
+    setup.renders = renderForReference(renderer, programs, scene, step);
+    return setup;
+}
+
+void compareCoveredPixels(const ReferenceSetup& setup, ShadingCheck& check, const WantedColor& want) {
+    const ReferenceRenders& r = setup.renders;
+    auto unit = [](dvec3 v) { return v == dvec3(0) ? v : glm::normalize(v); };
+    float pv[4], nv[4], got[4], gotFloat[4];
+    for (int j = 0; j < r.position.height; ++j)
+        for (int i = 0; i < r.position.width; ++i) {
+            r.position.get(i, j, pv, 4);
+            if (pv[3] != 2.0f) continue;  // the background
+            r.normal.get(i, j, nv, 4);
+            r.shown.get(i, j, got, 4);
+            r.shownFloat.get(i, j, gotFloat, 4);
+            for (float c : gotFloat) check.nonFinite += !std::isfinite(c);
+            CoveredPixel px{i, j, dvec3(pv[0], pv[1], pv[2]), unit(dvec3(nv[0], nv[1], nv[2])), dvec3(0)};
+            px.v = unit(setup.eye - px.p);
+            dvec4 wanted(0, 0, 0, 1);
+            if (!want(px, wanted)) {
+                check.masked++;
+                continue;
+            }
+            check.pixels++;
+            int worst = stepsOff(wanted, got, gotFloat);
+            check.worstSteps = std::max(check.worstSteps, worst);
+            check.overOne += worst > 1;
+            check.sumSteps += floatStepsOff(wanted, gotFloat);
+        }
+}
+
 int stepsOff(dvec4 want, const float got[4], const float gotFloat[4]) {
     int worst = 0;
     for (int k = 0; k < 4; ++k) {

@@ -3,6 +3,7 @@
 // LINEAR lookup at level 0, and a ray's hit on a picture with a flag where
 // float rounding could decide it either way. The answers: never exported.
 #pragma once
+#include <functional>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -55,6 +56,43 @@ struct ReferenceRenders {
     Image position, normal, shown, shownFloat;
 };
 ReferenceRenders renderForReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step);
+
+// What a double reference measures of one step's render.
+struct ShadingCheck {
+    long pixels = 0;     // covered by the object and compared
+    long masked = 0;     // left out: a hit within float error of a picture's border
+    long nonFinite = 0;  // NaN or infinite channels in the GPU's float render
+    // Largest difference in 8-bit steps over the compared pixels; for the
+    // amplified difference (step 9), of the difference before diffGain.
+    int worstSteps = 0;
+    long overOne = 0;  // compared pixels more than one step off
+    // Sum over compared pixels of the largest channel's difference between
+    // the reference and the float render, in 8-bit steps, unrounded.
+    double sumSteps = 0;
+    double meanSteps() const { return pixels ? sumSteps / double(pixels) : 0; }
+};
+
+// A scene's one object in double, as lab.cpp sets it up in float, with the
+// renders the reference reads. Throws Error for a scene of more objects.
+struct ReferenceSetup {
+    glm::dmat4 model2world;
+    glm::dvec3 eye;  // in model space
+    std::vector<PictureRef> pictures;
+    ReferenceRenders renders;
+};
+ReferenceSetup setUpReference(SceneRenderer& renderer, ProgramCache& programs, const Scene& scene, int step);
+
+// A pixel the object covers, in model space: the rasterizer's point, its
+// unit normal, and the unit vector from it to the eye.
+struct CoveredPixel {
+    int i = 0, j = 0;
+    glm::dvec3 p, n, v;
+};
+// Each covered pixel's reference colour, from `want`, compared with both
+// renders into `check`; `want` returns false where float rounding may
+// decide the pixel either way, and that pixel is masked instead.
+using WantedColor = std::function<bool(const CoveredPixel&, glm::dvec4& want)>;
+void compareCoveredPixels(const ReferenceSetup& setup, ShadingCheck& check, const WantedColor& want);
 
 // How far the 8-bit render and the float one (clamped, as the grader compares
 // it) are from `want`, in 8-bit steps: the larger, over the four channels.
