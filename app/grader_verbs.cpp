@@ -1,5 +1,5 @@
 // The autograder's verbs: grade, grade-all, goldens, export-student,
-// compare, tasks and mutants.
+// compare, tasks, new-lab and mutants.
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include "autograder/goldens.h"
 #include "autograder/grader.h"
 #include "autograder/mistakes.h"
+#include "autograder/new_lab.h"
 #include "autograder/report_html.h"
 #include "autograder/result_formats.h"
 #include "autograder/tasks.h"
@@ -304,6 +305,25 @@ void addGraderVerbs(CLI::App& app, Verbs& verbs) {
         app.add_subcommand("tasks", "List each task: its function, handout section, tests, goldens, mistakes");
     ta->add_option("lab", *taskLabs, "Only these labs");
     verbs.add(ta, [taskLabs] { return tasks(*taskLabs); });
+
+    auto fresh = std::make_shared<NewLab>();
+    CLI::App* nl = app.add_subcommand("new-lab", "Write a new lab from the skeleton: one task, wired and graded");
+    nl->add_option("id", fresh->id, "NN-name, e.g. 05-tiles")->required();
+    nl->add_option("--title", fresh->title, "The lab's title (default: from the name)");
+    verbs.add(nl, [fresh] {
+        for (const std::string& f : writeNewLab(projectRoot(), *fresh)) std::printf("wrote %s\n", f.c_str());
+        const std::string& id = fresh->id;
+        std::printf(
+            "\nNext, from the repository's root (docs/adding-a-lab.md says what to change):\n"
+            "  ./texmap build                                  # the lab's C++ joins the program\n"
+            "  build/release/texmap goldens --lab %s\n"
+            "  bash docs/figures/%s/render.sh\n"
+            "  build/release/texmap grade --solution --lab %s   # full marks\n"
+            "  build/release/texmap grade --lab %s              # the stub: 0\n"
+            "  build/release/texmap tasks %s\n",
+            id.c_str(), id.c_str(), id.c_str(), id.c_str(), id.c_str());
+        return 0;
+    });
 
     auto mo = std::make_shared<GradeOptions>();
     CLI::App* mu = app.add_subcommand(

@@ -15,8 +15,9 @@ struct Verbs {
 };
 
 void addFrameworkVerbs(CLI::App& app, Verbs& verbs);  // run, demo, info, render, bench-context
-void addGraderVerbs(CLI::App& app, Verbs& verbs);  // grade, grade-all, goldens, export-student, compare, tasks, mutants
-void addBenchVerbs(CLI::App& app, Verbs& verbs);   // bench-grade, bench-frames
+void addGraderVerbs(CLI::App& app,
+                    Verbs& verbs);  // grade, grade-all, goldens, export-student, compare, tasks, new-lab, mutants
+void addBenchVerbs(CLI::App& app, Verbs& verbs);        // bench-grade, bench-frames
 void addMethodBenchVerbs(CLI::App& app, Verbs& verbs);  // bench (instructor's repository only)
 
 }  // namespace texmap

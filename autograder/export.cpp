@@ -129,6 +129,7 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
                                             "docs/bench",  // benchmarks of the solutions, for the benchmark page
                                             "bench",  // error against run time: the solutions, lab 1's sampling in C++
                                             "out",
+                                            "docs/templates/new-lab",  // `texmap new-lab`'s skeleton, a solution in it
                                             // the repository's own CI: the copy gets the Classroom workflow instead
                                             ".github/workflows/ci.yml"};
     // Pages for instructors, and the scripts that render the figures from

@@ -38,5 +38,7 @@ grader_test(delivery_test "slow;gl" 600)  # export, Gradescope, HTML report, gol
 if(CMAKE_SYSTEM_NAME STREQUAL Linux)
   grader_test(platform_test "slow;gl")  # without OSMesa (LD_AUDIT: Linux), and on the hidden window
 endif()
+# A new lab from the skeleton, in a copy of the repository it builds (ccache: about 20 s).
+grader_test(new_lab_test "slow;gl" 600)
 # Builds the student copy from scratch: minutes on two cores.
 grader_test(student_copy_test "slow;gl" 1500)

@@ -142,7 +142,9 @@ TEST(Labs, EveryTaskIsTaggedAndEverySolutionIsFinished) {
             std::regex tag("TODO\\(L" + std::to_string(labNumber) + "\\.(\\d+)\\)");
             std::set<std::string> tasks;
             for (std::sregex_iterator it(stub.begin(), stub.end(), tag), end; it != end; ++it) tasks.insert((*it)[1]);
-            EXPECT_GE(tasks.size(), 4u) << lab.id << "/" << file;
+            EXPECT_GE(tasks.size(), 4u) << lab.id << "/" << file
+                                        << ": a lab's student file has at least four tasks (texmap new-lab's "
+                                           "skeleton has one: add yours)";
             EXPECT_NE(stub.find("docs/labs/" + lab.id + ".md"), std::string::npos)
                 << "the stub must point at its handout";
             if (test::haveSolutions()) {
