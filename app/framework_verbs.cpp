@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include "app/verbs.h"
 #include "autograder/graded.h"
+#include "autograder/inspect.h"
 #include "framework/context.h"
 #include "framework/error.h"
 #include "framework/image.h"
@@ -39,9 +41,26 @@ static int info() {
 struct RenderOptions {
     std::vector<std::string> args;  // [LAB] SCENE
     std::string out, shaders, backend = "auto";
-    bool solution = false, traceGl = false;
+    bool solution = false, traceGl = false, json = false;
     int step = -1;
+    std::string inspect;  // "X,Y": the inspector at that pixel instead of (or as well as) the image
 };
+
+// `render --inspect X,Y`: the inspector's numbers for one pixel, as text or JSON.
+static int inspect(const Lab& lab, const Scene& scene, int step, const RenderOptions& o, const std::string& dir) {
+    int x = 0, y = 0;
+    char comma = 0;
+    std::istringstream in(o.inspect);
+    if (!(in >> x >> comma >> y) || comma != ',' || !in.eof())
+        throw Error("--inspect: \"" + o.inspect + "\" is not a pixel X,Y (from the image's top-left)");
+    InspectRequest q;
+    q.scene = &scene, q.step = step, q.x = x, q.y = y, q.shaders = dir, q.solution = o.solution;
+    for (const LabParam& p : lab.params) q.params[p.name] = p.value;
+    for (const auto& [name, value] : scene.params) q.params[name] = float(value.value);
+    Inspection found = inspectPixel(lab, q);
+    std::fputs(o.json ? (inspectionJson(found).dump(2) + "\n").c_str() : inspectionText(found).c_str(), stdout);
+    return found.error.empty() ? 0 : 1;
+}
 
 static int render(const RenderOptions& o) {
     const Lab* lab = o.args.size() == 2 ? &findLab(o.args[0]) : nullptr;
@@ -61,6 +80,8 @@ static int render(const RenderOptions& o) {
     startLoadingImageFiles();
     std::string dir = shaderDir(*lab, o.solution, o.shaders);
     checkStudentFiles(*lab, dir);
+    if (!o.inspect.empty() && o.out.empty()) return inspect(*lab, scene, step, o, dir);
+    if (o.out.empty()) throw Error("render: give -o FILE for the image (or --inspect X,Y for one pixel's numbers)");
     ProgramCache programs(lab->programFiles(dir));
     GlCallLog calls;
     std::optional<RecordGlCalls> recording;
@@ -76,7 +97,7 @@ static int render(const RenderOptions& o) {
         std::printf("GL calls of lecture section 1.1 for %s (framework/lecture_calls.cpp):\n", scene.path.c_str());
         for (const std::string& call : calls.calls) std::printf("  %s\n", call.c_str());
     }
-    return 0;
+    return o.inspect.empty() ? 0 : inspect(*lab, scene, step, o, dir);
 }
 
 // One measurement in a fresh child process, so every run pays for loading
@@ -137,9 +158,12 @@ static int benchContext(int runs) {
     return 0;
 }
 
-// The window compares with a golden image where no solution is at hand.
+// The window compares with a golden image where no solution is at hand,
+// and inspects a pixel (right click) where the lab has an inspector.
 static RunOptions withGoldens(RunOptions o) {
     o.goldenFor = [lab = o.lab](const std::string& scene, int step) { return goldenFor(findLab(lab), scene, step); };
+    if (canInspect(findLab(o.lab)))
+        o.inspector = [lab = o.lab](const InspectRequest& q) { return inspectPixel(findLab(lab), q); };
     return o;
 }
 
@@ -181,7 +205,10 @@ void addFrameworkVerbs(CLI::App& app, Verbs& verbs) {
     r->add_option("args", o->args, "[LAB] SCENE: a scene file, or a scene name in the lab's scenes/")
         ->required()
         ->expected(1, 2);
-    r->add_option("-o,--out", o->out, "Output image (PNG, EXR, ...)")->required();
+    r->add_option("-o,--out", o->out, "Output image (PNG, EXR, ...)");
+    r->add_option("--inspect", o->inspect,
+                  "X,Y: print the lecture's quantities at this pixel (labs 3 and 4), from your functions");
+    r->add_flag("--json", o->json, "With --inspect: print them as JSON");
     r->add_flag("--solution", o->solution, "Use solutions/ instead of the student files in labs/");
     r->add_option("--shaders", o->shaders, "Use the student files in this folder (a submission)");
     r->add_option("--step", o->step, "Lecture step to show (default: the scene's, else the last)");

@@ -113,6 +113,11 @@ void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) 
     for (const auto& [ignored, slot] : textures_) stats_.mipChains += slot.texture.levels() > 1;
 }
 
+GLuint SceneRenderer::textureId(const std::string& name) const {
+    auto it = textures_.find(name);
+    return it == textures_.end() || it->second.texture.target() != GL_TEXTURE_2D ? 0 : it->second.texture.id();
+}
+
 Sampler SceneRenderer::sampler(const std::string& name) const {
     auto it = textures_.find(name);
     return it == textures_.end() ? Sampler{} : it->second.sampler;

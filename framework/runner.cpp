@@ -21,6 +21,7 @@
 #include "framework/framebuffer.h"
 #include "framework/lab.h"
 #include "framework/renderer.h"
+#include "framework/room.h"
 #include "framework/runner_panel.h"
 #include "framework/scene_panel.h"
 #include "framework/view_readout.h"
@@ -102,6 +103,13 @@ struct Runner {
     bool callsOpen = false, recordSetup = false;
     CallsPanel calls;
     ScenePanel scenePanel;  // pictures, light and meshes, edited in place
+    // The hung pictures drawn where they hang, and the inspector's rays:
+    // only in the picture that fills the window, never in the graded one.
+    std::unique_ptr<RoomOverlay> room;
+    bool showRoom = false;
+    Inspection inspection;     // the right-clicked pixel's, until another
+    std::string inspectedKey;  // what it was computed for: again when that changes
+    std::string shaders;       // the student files' folder shown
     // A measure of the picture shown, where a layer above adds one (lab 1's
     // error against its ground truth), and the scene's own draw time.
     std::unique_ptr<ViewReadout> readout;
@@ -140,6 +148,9 @@ struct Runner {
         }
         std::string dir = shaderDir(lab, o.solution, o.shaders);
         checkStudentFiles(lab, dir);
+        shaders = dir;
+        room = std::make_unique<RoomOverlay>();
+        showRoom = o.lecture;  // `demo` shows the room; the panel turns it on or off
         program = std::make_unique<ReloadingPrograms>(lab.programFiles(dir));
         std::string solutions = projectRoot() + "/solutions/" + lab.id;  // absent from a student copy
         if (!o.solution && fs::is_directory(solutions))
@@ -165,6 +176,7 @@ struct Runner {
         goldenShown.clear();
         scenePanel.reset(*scene);
         recordSetup = callsOpen;
+        inspection = Inspection{}, inspectedKey.clear();
     }
 
     // The renderer made again for the scene as it is now, the panel's sliders
@@ -262,12 +274,17 @@ struct Runner {
         };
         window.onMouseButton = [this](int button, int action, double x, double y) {
             redraw();
+            if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse)
+                inspectAt(x, y);
             view.orbiting =
                 button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
             view.lastX = x, view.lastY = y;
         };
         window.onCursor = [this](double x, double y) {
             redraw();
+            // Holding I and hovering inspects as a right click does.
+            if (glfwGetKey(window.handle(), GLFW_KEY_I) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse)
+                inspectAt(x, y);
             if (view.orbiting && scene->hasCamera)
                 view.orbit->drag(float(x - view.lastX), float(y - view.lastY)), view.moved = true;
             view.lastX = x, view.lastY = y;
@@ -279,6 +296,49 @@ struct Runner {
     }
 
     void setStep(int s) { step = std::clamp(s, 1, lab.lastStep()); }
+
+    // The scene pixel under window point (x, y), if the image is there.
+    bool pixelUnder(double x, double y, int& px, int& py) const {
+        int w, h;
+        letterbox(lastWidth, lastHeight, w, h);
+        double u = (x - (lastWidth - w) / 2) / w, v = (y - (lastHeight - h) / 2) / h;
+        if (u < 0 || v < 0 || u >= 1 || v >= 1) return false;
+        px = int(u * scene->width), py = int(v * scene->height);
+        return true;
+    }
+
+    // What the inspector was last asked depends on: asked again when it
+    // changes. Not the camera: the rays stay where they are in the world,
+    // and an orbit would ask again every frame.
+    std::string inspectKey() const {
+        return format("%d|%d|%d|%d|%zu", inspection.x, inspection.y, step, program->builds(), sceneIndex);
+    }
+
+    void inspect(int px, int py) {
+        if (!options.inspector) return;
+        Scene shownScene = *scene;
+        shownScene.camera = camera();
+        for (TextureDesc& t : shownScene.textures) t.sampler = renderer->sampler(t.name);
+        InspectRequest q;
+        q.scene = &shownScene, q.step = step, q.params = renderer->params(), q.x = px, q.y = py;
+        q.shaders = shaders, q.solution = options.solution;
+        try {
+            inspection = options.inspector(q);
+        } catch (const Error& e) {
+            inspection = Inspection{};
+            inspection.x = px, inspection.y = py, inspection.error = e.what();
+        }
+        inspectedKey = inspectKey();
+        std::printf("%s", inspectionText(inspection).c_str());
+        std::fflush(stdout);
+        redraw();
+    }
+
+    void inspectAt(double x, double y) {
+        int px, py;
+        if (options.inspector && pixelUnder(x, y, px, py) && (px != inspection.x || py != inspection.y))
+            inspect(px, py);
+    }
     Camera camera() const { return view.moved ? view.orbit->camera() : scene->camera; }
     std::string stem() const { return fs::path(scenes[sceneIndex]).stem().string(); }
 
@@ -360,6 +420,10 @@ struct Runner {
         }
         renderScene(*program, *images.large);
         if (comparing) renderScene(*reference, *images.largeReference);
+        if (view.showReference || view.showDifference) return;  // what is compared stays as drawn
+        images.large->bind();
+        if (showRoom) room->drawPictures(*scene, *renderer, camera(), w, h);
+        room->drawSegments(inspection.segments, camera(), w, h);
     }
 
     void presentImage(const Comparison& c, int width, int height) {
@@ -402,6 +466,24 @@ struct Runner {
         return t;
     }
 
+    // The room's and the inspector's labels, where their points are drawn.
+    void drawLabels(const Comparison& c, int width, int height) {
+        if (!drawsLarge(c) || !images.large || view.showReference || view.showDifference) return;
+        int w = images.large->width(), h = images.large->height();
+        ImVec2 origin(float(width - w) / 2, float(height - h) / 2);
+        auto label = [&](glm::vec3 at, const std::string& text, ImU32 color) {
+            glm::vec2 p;
+            if (!projectToImage(at, camera(), w, h, p)) return;
+            ImGui::GetBackgroundDrawList()->AddText(ImVec2(origin.x + p.x + 3, origin.y + p.y - 14), color,
+                                                    text.c_str());
+        };
+        if (showRoom)
+            for (const PictureLabel& l : pictureLabels(*scene)) label(l.at, l.text, IM_COL32(255, 255, 255, 230));
+        for (const InspectedSegment& s : inspection.segments)
+            if (!s.label.empty())
+                label(s.to, s.label, IM_COL32(int(s.color.r * 255), int(s.color.g * 255), int(s.color.b * 255), 255));
+    }
+
     // The panels, in an ImGui frame; what the side panel asked for is done after.
     void drawUi(const Comparison& c, int width, int height) {
         ImGui_ImplOpenGL3_NewFrame();
@@ -425,9 +507,14 @@ struct Runner {
                          view.showDifference,
                          options.solution,
                          options.lecture};
+            pv.room = scene->pictures.empty() ? nullptr : &showRoom;
+            pv.inspects = bool(options.inspector);
             asked = drawRunnerPanel(pv, height);
         }
         if (callsOpen) calls.draw(width, options.lecture, &callsOpen);
+        drawLabels(c, width, height);
+        if (inspection.x >= 0 && !drawInspectionPanel(inspection, width, height, options.lecture))
+            inspection = Inspection{}, redraw();  // closed: the rays go too
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         apply(asked);
@@ -464,6 +551,7 @@ struct Runner {
             framesToDraw--;
             updateGolden();
             if (recordSetup) recordSetup = false, recordSceneSetup();
+            if (inspection.x >= 0 && inspectKey() != inspectedKey) inspect(inspection.x, inspection.y);
             const Comparison c = comparison();
             int builds = program->builds();
             renderImages(c, width, height);

@@ -13,6 +13,8 @@
 #include <functional>
 #include <string>
 
+#include "framework/inspection.h"
+
 namespace texmap {
 
 struct RunOptions {
@@ -26,6 +28,9 @@ struct RunOptions {
     // The golden image for a scene (by name) at a step, "" if none: the
     // application asks the grader, which owns them.
     std::function<std::string(const std::string& scene, int step)> goldenFor;
+    // The lecture's quantities at a pixel (right click), where the layer
+    // that knows the function tests has them for this lab; empty: none.
+    Inspector inspector;
 };
 
 int runLab(const RunOptions& options);

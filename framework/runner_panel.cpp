@@ -7,7 +7,9 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <set>
 
+#include "framework/format.h"
 #include "framework/panel_text.h"
 #include "framework/texture.h"
 
@@ -15,6 +17,15 @@ namespace texmap {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Values for the table: four digits, as the handouts print them.
+std::string shortNumbers(const std::vector<double>& v) {
+    std::string out = v.size() > 1 ? "(" : "";
+    for (size_t i = 0; i < v.size(); ++i)
+        out += (i ? ", " : "") +
+               (std::isfinite(v[i]) ? format("%.4g", v[i]) : std::string(std::isnan(v[i]) ? "NaN" : "inf"));
+    return out + (v.size() > 1 ? ")" : "");
+}
 
 // A parameter's widget by what its value means: a switch is a checkbox, a
 // count an integer slider, anything else a slider over its range.
@@ -107,15 +118,81 @@ PanelRequests drawRunnerPanel(PanelView& v, int height) {
         if (t.cube.empty())  // a cube map keeps its own (SceneRenderer::setSampler)
             if (auto s = drawSamplerMenu(t.name, v.renderer.sampler(t.name)))
                 asked.samplerSets.emplace_back(t.name, *s);
+    if (v.room) ImGui::Checkbox("room: the hung pictures, where they hang", v.room);
     asked.meshEdited = v.scenePanel.draw(v.scene);
     ImGui::Separator();
     ImGui::TextWrapped("C: show %s   D: difference   G: GL calls", v.comparison.name());
+    if (v.inspects) ImGui::TextWrapped("Right click (or hold I over) a pixel: its numbers, and the rays drawn");
     const char* mine = v.solution ? "the solution" : "yours";
     ImGui::Text("showing: %s%s", v.showingReference && v.comparison.any() ? v.comparison.name() : mine,
                 v.showingDifference ? " (difference)" : "");
     if (v.showingDifference) ImGui::SliderFloat("gain", &v.gain, 1, 64);
     endPanel(v.lecture);
     return asked;
+}
+
+bool drawInspectionPanel(const Inspection& in, int width, int height, bool lecture) {
+    // At the right, as wide as its table, at most half the window.
+    ImGui::SetNextWindowPos(ImVec2(float(width) - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(float(width) * 0.55f, float(height) * 0.7f));
+    bool open = true;
+    beginPanel("inspector", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar, lecture);
+    ImGui::TextWrapped("%s", in.heading.c_str());
+    const ImVec4 red(1, 0.4f, 0.4f, 1), dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
+    if (!in.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, red);
+        ImGui::TextWrapped("%s", in.error.c_str());
+        ImGui::PopStyleColor();
+    } else if (!in.covered) {
+        ImGui::TextWrapped("The object does not cover this pixel: only the background is drawn there.");
+    }
+    if (in.error.empty() && in.covered) {
+        const bool besides = std::any_of(in.quantities.begin(), in.quantities.end(),
+                                         [](const InspectedQuantity& q) { return !q.solution.empty(); });
+        if (ImGui::BeginTable("quantities", besides ? 4 : 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+            ImGui::TableSetupColumn("quantity");
+            ImGui::TableSetupColumn("yours");
+            if (besides) ImGui::TableSetupColumn("solution");
+            ImGui::TableSetupColumn("");
+            ImGui::TableHeadersRow();
+            // A picture the ray misses keeps one row, its s and why; the rest is for hits.
+            std::set<std::string> missed;
+            for (const InspectedQuantity& q : in.quantities)
+                if (q.name.size() > 3 && q.name.compare(q.name.size() - 3, 3, ": s") == 0 &&
+                    q.note.rfind("miss", 0) == 0)
+                    missed.insert(q.name.substr(0, q.name.size() - 1));
+            for (const InspectedQuantity& q : in.quantities) {
+                const size_t colon = q.name.rfind(": ");
+                if (colon != std::string::npos && missed.count(q.name.substr(0, colon + 2)) &&
+                    q.name.compare(colon, std::string::npos, ": s") != 0 && !q.differs)
+                    continue;
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(q.name.c_str());
+                ImGui::TableNextColumn();
+                if (q.differs) ImGui::PushStyleColor(ImGuiCol_Text, red);
+                ImGui::TextUnformatted(q.yours.empty() ? "-" : shortNumbers(q.yours).c_str());
+                if (q.differs) ImGui::PopStyleColor();
+                if (besides) {
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(shortNumbers(q.solution).c_str());
+                }
+                ImGui::TableNextColumn();
+                ImGui::PushStyleColor(ImGuiCol_Text, dim);
+                ImGui::TextUnformatted(q.note.c_str());
+                ImGui::PopStyleColor();
+            }
+            ImGui::EndTable();
+        }
+        if (!in.checks.empty()) ImGui::TextColored(dim, "checks that need no answer");
+        for (const InspectedCheck& c : in.checks) {
+            ImGui::TextColored(c.holds ? ImVec4(0.5f, 0.9f, 0.5f, 1) : red, "%s", c.holds ? "ok   " : "FAILS");
+            ImGui::SameLine();
+            ImGui::TextWrapped("%s: %s", c.what.c_str(), c.detail.c_str());
+        }
+    }
+    endPanel(lecture);
+    return open;
 }
 
 void drawErrorBanner(const std::string& error, int width, int height, bool lecture) {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "framework/inspection.h"
 #include "framework/lab.h"
 #include "framework/renderer.h"
 #include "framework/scene_panel.h"
@@ -35,6 +36,8 @@ struct PanelView {
     std::string timing;  // the frame-time lines
     Comparison comparison;
     bool showingReference = false, showingDifference = false, solution = false, lecture = false;
+    bool* room = nullptr;   // the room's toggle, where the scene hangs pictures
+    bool inspects = false;  // the lab has an inspector (right click)
 };
 
 struct PanelRequests {
@@ -45,6 +48,11 @@ struct PanelRequests {
 
 // Inside an ImGui frame, at the left of a window `height` high.
 PanelRequests drawRunnerPanel(PanelView& view, int height);
+
+// The inspector's table at the right of the window: the student's values,
+// the solution's beside them (differences in red), the checks. False once
+// the student closes it.
+bool drawInspectionPanel(const Inspection& inspection, int width, int height, bool lecture);
 
 // A compile error comes first: over the dimmed last good image, a banner
 // with file:line: message, across the top of the window.
