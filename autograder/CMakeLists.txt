@@ -10,7 +10,7 @@ target_link_libraries(texmap_suites PUBLIC texmap_framework nlohmann_json::nlohm
 
 add_library(texmap_autograder STATIC
   plan.cpp submission.cpp compare.cpp worker.cpp grader.cpp root_cause.cpp isolate.cpp output_patterns.cpp course.cpp result_formats.cpp goldens.cpp
-  report_html.cpp batch.cpp export.cpp mistakes.cpp graded.cpp tasks.cpp new_lab.cpp inspect.cpp glsl_source.cpp glsl_calls.cpp source_checks.cpp)
+  report_html.cpp batch.cpp export.cpp mistakes.cpp graded.cpp tasks.cpp new_lab.cpp inspect.cpp inspect_rays.cpp inspect_textures.cpp glsl_source.cpp glsl_calls.cpp source_checks.cpp)
 target_compile_options(texmap_autograder PRIVATE ${TEXMAP_WARNINGS})
 target_include_directories(texmap_autograder PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_autograder PUBLIC texmap_suites texmap_framework
