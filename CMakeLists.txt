@@ -111,7 +111,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
 endif()
 
 # Tests that drive the real program: the runner window, Gradescope, mutants, render.
-foreach(test runner_test delivery_test platform_test grade_test hostile_test new_lab_test)
+foreach(test runner_test delivery_test platform_test grade_test hostile_test new_lab_test inspect_test)
   if(TARGET ${test})
     target_compile_definitions(${test} PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
     add_dependencies(${test} texmap)

@@ -3,7 +3,8 @@
 # not in a student copy; there the recorded cases (cases/) stand in.
 file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cpp)
 file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
-add_library(texmap_suites OBJECT ${suite_sources} ${reference_sources} functions.cpp signature.cpp probe.cpp)
+add_library(texmap_suites OBJECT ${suite_sources} ${reference_sources} functions.cpp signature.cpp probe.cpp
+  inspect_extras.cpp)
 target_compile_options(texmap_suites PRIVATE ${TEXMAP_WARNINGS})
 target_include_directories(texmap_suites PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_suites PUBLIC texmap_framework nlohmann_json::nlohmann_json)

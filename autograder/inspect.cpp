@@ -5,12 +5,8 @@
 #include <filesystem>
 
 #include "autograder/inspect_parts.h"
-#include "autograder/reference/picture_reference.h"
 #include "framework/error.h"
-#include "framework/files.h"
 #include "framework/format.h"
-#include "framework/framebuffer.h"
-#include "framework/renderer.h"
 
 namespace texmap {
 namespace inspector {
@@ -30,55 +26,15 @@ double angle(vec3 a, vec3 b) {
 }
 
 Surface surfaceAt(const Lab& lab, const InspectRequest& q, const std::string& dir) {
-    SceneRenderer renderer(*q.scene, lab);
-    for (const auto& [name, value] : q.params) renderer.params()[name] = value;
-    ProgramCache programs(lab.programFiles(dir));
-    ReferenceRenders r = renderForReference(renderer, programs, *q.scene, q.step);
+    const char* point = "in vec3 pModel; out vec4 outColor; void main() { outColor = vec4(pModel, 2.0); }\n";
+    const char* normal = "in vec3 nModel; out vec4 outColor; void main() { outColor = vec4(nModel, 2.0); }\n";
+    glm::vec4 pv, nv;
+    renderVarying(lab, q, dir, point).get(q.x, q.y, &pv.x, 4);
+    renderVarying(lab, q, dir, normal).get(q.x, q.y, &nv.x, 4);
     Surface s;
-    float pv[4], nv[4];
-    r.position.get(q.x, q.y, pv, 4);
-    r.normal.get(q.x, q.y, nv, 4);
-    s.covered = pv[3] == 2.0f;
-    s.p = vec3(pv[0], pv[1], pv[2]), s.nModel = vec3(nv[0], nv[1], nv[2]);
+    s.covered = pv.w == 2.0f;
+    s.p = vec3(pv), s.nModel = vec3(nv);
     return s;
-}
-
-namespace {
-std::map<std::string, std::vector<TraceExtra>>& extras() {
-    static std::map<std::string, std::vector<TraceExtra>> all;
-    return all;
-}
-}  // namespace
-
-bool registerTraceExtra(const std::string& lab, TraceExtra extra) {
-    extras()[lab].push_back(std::move(extra));
-    return true;
-}
-
-void addTraceExtras(Functions& f, const InspectRequest& q, Traced& t) {
-    for (const TraceExtra& extra : extras()[f.lab().id]) extra(f, q, t);
-}
-
-Row* findRow(Rows& rows, const std::string& name) {
-    for (Row& r : rows)
-        if (r.name == name) return &r;
-    return nullptr;
-}
-
-Image renderVarying(const Lab& lab, const InspectRequest& q, const std::string& dir, const std::string& main,
-                    int step) {
-    if (step < 0) step = q.step;
-    SceneRenderer renderer(*q.scene, lab);
-    for (const auto& [name, value] : q.params) renderer.params()[name] = value;
-    const ProgramFiles files = lab.programFiles(dir);
-    std::vector<ShaderFile> vertex = {{files.vertex[0], readTextFile(files.vertex[0])}};
-    std::vector<ShaderFile> fragment = lab.functionFiles(dir);
-    fragment.push_back({"the inspector's main", main});
-    Program program = compileProgram(vertex, fragment, renderer.defines(step));
-    Framebuffer target(q.scene->width, q.scene->height, ColorFormat::RGBA32F, q.scene->depth);
-    target.bind();
-    renderer.draw(program, step, q.scene->camera, q.scene->width, q.scene->height);
-    return target.read();
 }
 
 }  // namespace inspector

@@ -270,6 +270,7 @@ struct Runner {
             if (key == GLFW_KEY_H) view.panel = !view.panel;
             if (key == GLFW_KEY_P) view.pixelExact = !view.pixelExact;
             if (key == GLFW_KEY_G) callsOpen = !callsOpen, recordSetup = callsOpen;
+            if (key == GLFW_KEY_O) showRoom = !showRoom;
             if (key == GLFW_KEY_ESCAPE) window.close();
         };
         window.onMouseButton = [this](int button, int action, double x, double y) {

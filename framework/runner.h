@@ -8,7 +8,9 @@
 // Keys: Left/Right or 1-9 step; C compare with the reference (the solution,
 // or the golden image where solutions/ is absent); D amplified difference;
 // S screenshot (PNG of the scene image); R reset camera; H hide the panel;
-// Esc quit. Saving a student file recompiles at once.
+// O the room (the hung pictures, where they hang); right click (or I held
+// over a pixel) the inspector; Esc quit. Saving a student file recompiles
+// at once.
 #pragma once
 #include <functional>
 #include <string>

@@ -118,7 +118,7 @@ PanelRequests drawRunnerPanel(PanelView& v, int height) {
         if (t.cube.empty())  // a cube map keeps its own (SceneRenderer::setSampler)
             if (auto s = drawSamplerMenu(t.name, v.renderer.sampler(t.name)))
                 asked.samplerSets.emplace_back(t.name, *s);
-    if (v.room) ImGui::Checkbox("room: the hung pictures, where they hang", v.room);
+    if (v.room) ImGui::Checkbox("room (O): the hung pictures, where they hang", v.room);
     asked.meshEdited = v.scenePanel.draw(v.scene);
     ImGui::Separator();
     ImGui::TextWrapped("C: show %s   D: difference   G: GL calls", v.comparison.name());

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -195,6 +196,65 @@ TEST(Runner, TheGKeyShowsTheSceneSetUpAsGLCalls) {
     EXPECT_TRUE(waitForFile(shot, 10));
     if (const char* keep = std::getenv("TEXMAP_KEEP_SCREENSHOT"))
         fs::copy_file(shot, keep, fs::copy_options::overwrite_existing);
+    stopRunner(pid);
+}
+
+// Mean absolute difference of two same-sized images, over RGB.
+double meanDifference(const Image& a, const Image& b) {
+    double sum = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            float p[4], q[4];
+            a.get(x, y, p, 4), b.get(x, y, q, 4);
+            for (int k = 0; k < 3; ++k) sum += std::fabs(p[k] - q[k]);
+        }
+    return sum / (3.0 * a.width * a.height);
+}
+
+// `demo` shows the room (the hung pictures where they hang) and a right
+// click the inspector's rays: in the picture on screen only. The scene
+// image the S key saves, the graded one, stays the headless render.
+TEST(Runner, TheRoomAndTheInspectorChangeTheWindowButNoGradedImage) {
+    ASSERT_TRUE(test::ensureDisplay());
+    if (!test::haveSolutions()) GTEST_SKIP() << "demo runs the solution here";
+    test::TempDir dir;
+    const std::string out = dir.path + "/stdout.txt", shots = dir.path + "/shots";
+    pid_t pid =
+        startRunner({"demo", "04-diamond", "--scene", "diamond", "--step", "2", "--screenshot-dir", shots}, out);
+    ASSERT_EQ(sh("for i in $(seq 100); do xdotool search --onlyvisible --name 'Texmap Labs: 04-diamond' "
+                 "windowfocus --sync 2>/dev/null && exit 0; sleep 0.2; done; exit 1"),
+              0);
+    const std::string scene = shots + "/texmap-04-diamond-diamond-step2.png",
+                      window = shots + "/texmap-04-diamond-diamond-step2-window.png";
+    auto shoot = [&](const std::string& keys) {
+        fs::remove(scene), fs::remove(window);
+        EXPECT_EQ(sh("xdotool key " + keys), 0);
+        EXPECT_TRUE(waitForFile(window, 10));
+        return std::make_pair(loadImage(scene), loadImage(window));
+    };
+    auto [withRoom, windowWithRoom] = shoot("s");
+    auto [withoutRoom, windowWithoutRoom] = shoot("o s");
+    // The window's picture changes with the room; the graded image does not.
+    EXPECT_GT(meanDifference(windowWithRoom, windowWithoutRoom), 0.002);
+    const Lab& lab = findLab("04-diamond");
+    Scene loaded = loadScene(lab.folder() + "/scenes/diamond.toml");
+    auto context = createHeadless(Backend::Auto);
+    ProgramCache programs(lab.programFiles(test::referenceShaders(lab)));
+    Image headless = renderScene(loaded, lab, programs, 2);
+    EXPECT_EQ(largestDifference(withRoom, headless), 0.0);
+    EXPECT_EQ(largestDifference(withoutRoom, headless), 0.0);
+    // A right click in the middle of the stone: the inspector prints its table.
+    // The pointer moves first, so the panel's library sees it off the panel.
+    const std::string win = "$(xdotool search --onlyvisible --name 'Texmap Labs: 04-diamond' | head -1)";
+    ASSERT_EQ(sh("xdotool mousemove --window " + win + " 650 370 && sleep 0.5 && xdotool click 3"), 0);
+    std::string said = waitForText(out, "04-diamond, scene diamond, step 2, pixel", 20);
+    said = waitForText(out, "checks that need no answer", 10);
+    if (said.empty()) said = waitForText(out, "", 1);  // whatever it did say
+    EXPECT_NE(said.find("04-diamond, scene diamond, step 2, pixel (82, 82)"), std::string::npos) << said;
+    EXPECT_NE(said.find("v' = refractLecture(v, n, 1/index)"), std::string::npos) << said;
+    auto [inspected, windowInspected] = shoot("s");
+    EXPECT_EQ(largestDifference(inspected, headless), 0.0);
+    EXPECT_GT(meanDifference(windowInspected, windowWithoutRoom), 0.002) << "the inspector's panel and rays";
     stopRunner(pid);
 }
 
