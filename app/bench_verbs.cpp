@@ -17,6 +17,7 @@
 #include "autograder/functions.h"
 #include "autograder/graded.h"
 #include "autograder/grader.h"
+#include "autograder/inspect.h"
 #include "autograder/mistakes.h"
 #include "autograder/probe.h"
 #include "framework/context.h"
@@ -24,6 +25,7 @@
 #include "framework/format.h"
 #include "framework/framebuffer.h"
 #include "framework/renderer.h"
+#include "framework/room.h"
 #include "framework/stats.h"
 
 namespace texmap {
@@ -249,12 +251,19 @@ static int benchGrade(int runs, int batch, int failing, bool batchOnly) {
 // Every lecture step of every lab at 1280x720: the scene that names the
 // step, else the lab's first scene; frames after a warm-up, each ended by
 // glFinish, so the time is the whole frame's.
+// Also, per step: the frame with the window's room (the hung pictures) and
+// the inspector's rays of the centre pixel drawn over it, and how long the
+// inspector takes for that pixel (one right click: its probes compiled and
+// run, the solution's beside the student's files, here both the solution).
 static int benchFrames(int frames, int warmup) {
     auto context = createHeadless();
     Program::setWarnings(false);
     std::printf("frame time per lecture step at 1280x720, median of %d frames after %d (glFinish in each), %s\n",
                 frames, warmup, context->info().renderer.c_str());
-    std::printf("%-11s %4s  %-20s %9s %7s\n", "lab", "step", "scene", "ms/frame", "fps");
+    std::printf("%-11s %4s  %-20s %9s %7s %14s %17s\n", "lab", "step", "scene", "ms/frame", "fps", "+room+rays ms",
+                "inspect ms 1st/re");
+    RoomOverlay room;
+    InspectorCache cache;  // as the window keeps it: the first click compiles, the rest reuse
     for (const Lab& lab : allLabs()) {
         std::string dir = shaderDir(lab, true, "");
         ProgramCache programs(lab.programFiles(dir));
@@ -263,18 +272,39 @@ static int benchFrames(int frames, int warmup) {
             Scene scene = loadScene(lab.scenePath(name));
             scene.width = 1280, scene.height = 720;
             SceneRenderer renderer(scene, lab);
+            Inspection inspected;
+            std::vector<double> inspectMs;
+            double firstInspect = -1;
+            if (canInspect(lab))
+                for (int i = 0; i < 4; ++i) {
+                    InspectRequest q;
+                    q.scene = &scene, q.step = step, q.x = 640, q.y = 360, q.shaders = dir, q.solution = true;
+                    q.params = renderer.params();
+                    auto t0 = Clock::now();
+                    inspected = inspectPixel(lab, q, &cache);
+                    (i == 0 ? firstInspect : inspectMs.emplace_back()) = since(t0) * 1000;
+                }
             Framebuffer target(1280, 720, scene.format, scene.depth);
-            target.bind();
-            std::vector<double> ms;
-            for (int i = 0; i < warmup + frames; ++i) {
-                auto t0 = Clock::now();
-                renderer.draw(programs, step, scene.camera, 1280, 720);
-                glFinish();
-                if (i >= warmup) ms.push_back(since(t0) * 1000);
-            }
-            double m = median(ms);
-            std::printf("%-11s %4d  %-20s %9.2f %7.1f%s\n", lab.id.c_str(), step, name.c_str(), m, 1000 / m,
-                        1000 / m < 30 ? "  (under 30 fps)" : "");
+            auto measure = [&](bool overlays) {
+                std::vector<double> ms;
+                for (int i = 0; i < warmup + frames; ++i) {
+                    auto t0 = Clock::now();
+                    target.bind();
+                    renderer.draw(programs, step, scene.camera, 1280, 720);
+                    if (overlays) {
+                        room.drawPictures(scene, renderer, scene.camera, 1280, 720);
+                        room.drawSegments(inspected.segments, scene.camera, 1280, 720);
+                    }
+                    glFinish();
+                    if (i >= warmup) ms.push_back(since(t0) * 1000);
+                }
+                return median(ms);
+            };
+            double m = measure(false), withOverlays = measure(true);
+            std::printf("%-11s %4d  %-20s %9.2f %7.1f %14.2f %17s%s\n", lab.id.c_str(), step, name.c_str(), m, 1000 / m,
+                        withOverlays,
+                        inspectMs.empty() ? "-" : format("%.0f / %.0f", firstInspect, median(inspectMs)).c_str(),
+                        1000 / withOverlays < 30 ? "  (under 30 fps)" : "");
         }
     }
     return 0;

@@ -163,7 +163,10 @@ static int benchContext(int runs) {
 static RunOptions withGoldens(RunOptions o) {
     o.goldenFor = [lab = o.lab](const std::string& scene, int step) { return goldenFor(findLab(lab), scene, step); };
     if (canInspect(findLab(o.lab)))
-        o.inspector = [lab = o.lab](const InspectRequest& q) { return inspectPixel(findLab(lab), q); };
+        // Its probes stay compiled between clicks; the window drops it before its context goes.
+        o.inspector = [lab = o.lab, cache = std::make_shared<InspectorCache>()](const InspectRequest& q) {
+            return inspectPixel(findLab(lab), q, cache.get());
+        };
     return o;
 }
 

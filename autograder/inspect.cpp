@@ -25,12 +25,12 @@ double angle(vec3 a, vec3 b) {
     return std::acos(std::clamp(c, -1.0, 1.0)) * kDegrees;
 }
 
-Surface surfaceAt(const Lab& lab, const InspectRequest& q, const std::string& dir) {
+Surface surfaceAt(Functions& f, const InspectRequest& q) {
     const char* point = "in vec3 pModel; out vec4 outColor; void main() { outColor = vec4(pModel, 2.0); }\n";
     const char* normal = "in vec3 nModel; out vec4 outColor; void main() { outColor = vec4(nModel, 2.0); }\n";
     glm::vec4 pv, nv;
-    renderVarying(lab, q, dir, point).get(q.x, q.y, &pv.x, 4);
-    renderVarying(lab, q, dir, normal).get(q.x, q.y, &nv.x, 4);
+    renderVarying(f, q, point).get(q.x, q.y, &pv.x, 4);
+    renderVarying(f, q, normal).get(q.x, q.y, &nv.x, 4);
     Surface s;
     s.covered = pv.w == 2.0f;
     s.p = vec3(pv), s.nModel = vec3(nv);
@@ -66,7 +66,7 @@ bool canInspect(const Lab& lab) {
     return lab.id == "01-filters" || lab.id == "02-faces" || lab.id == "03-mirror" || lab.id == "04-diamond";
 }
 
-Inspection inspectPixel(const Lab& lab, const InspectRequest& q) {
+Inspection inspectPixel(const Lab& lab, const InspectRequest& q, InspectorCache* cache) {
     if (!canInspect(lab)) throw Error(lab.id + ": this lab has no inspector");
     if (!q.scene) throw Error("inspect: no scene");
     const Scene& scene = *q.scene;
@@ -80,13 +80,13 @@ Inspection inspectPixel(const Lab& lab, const InspectRequest& q) {
     const std::string solutions = projectRoot() + "/solutions/" + lab.id;
     const bool besideSolution = !q.solution && fs::is_directory(solutions);
     try {
-        Functions yours(lab, q.shaders);
+        Functions yours(lab, q.shaders, cache);
         Traced mine = trace(lab, yours, q);
         in.covered = mine.covered;
         if (!mine.covered) return in;
         Rows theirs;
         if (besideSolution) {
-            Functions solution(lab, solutions);
+            Functions solution(lab, solutions, cache);
             InspectRequest fromSolution = q;
             fromSolution.shaders = solutions;
             theirs = trace(lab, solution, fromSolution).rows;

@@ -8,15 +8,25 @@
 // the exact reflected share, and each colour's index with dispersion.
 // Where solutions/ is here the solution's values stand beside the student's.
 #pragma once
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "framework/inspection.h"
 #include "framework/lab.h"
+#include "framework/program.h"
 
 namespace texmap {
 
+// Programs the inspector compiled (probes, and the renders it reads the
+// pixel from), kept by whoever holds this between inspections: the window.
+// It must go while their GL context is still current.
+struct InspectorCache {
+    std::map<std::string, Program> programs;
+};
+
 // Needs a current GL context. Throws Error for a lab it cannot inspect.
-Inspection inspectPixel(const Lab& lab, const InspectRequest& request);
+Inspection inspectPixel(const Lab& lab, const InspectRequest& request, InspectorCache* cache = nullptr);
 bool canInspect(const Lab& lab);
 
 nlohmann::json inspectionJson(const Inspection& inspection);

@@ -5,39 +5,37 @@
 #include <functional>
 #include <glm/glm.hpp>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "autograder/inspect.h"
 #include "autograder/probe.h"
 #include "framework/image.h"
 #include "framework/inspection.h"
 #include "framework/lab.h"
+#include "framework/renderer.h"
 
 namespace texmap::inspector {
 
 inline const double kDegrees = 180.0 / 3.14159265358979323846;
 
 // One folder's functions (the student's, or the solution's), each called
-// through the probe of its function test, compiled once.
+// through the probe of its function test; what it compiles is kept in the
+// caller's cache where there is one, by the folder's text, else until it goes.
 class Functions {
   public:
-    Functions(const Lab& lab, std::string dir) : lab_(lab), dir_(std::move(dir)) {}
+    Functions(const Lab& lab, std::string dir, InspectorCache* cache);
+    ~Functions();
 
     // `bind` in place of the suite's own: the textures the inputs' samplers read.
     std::vector<Outputs> run(const std::string& suiteLab, const std::string& name,
                              const std::vector<std::vector<Value>>& inputs,
-                             const std::function<std::shared_ptr<void>(Program&)>& bind = nullptr) {
-        const FunctionSuite* suite = findFunctionSuite(suiteLab, name);
-        if (!suite) throw Error("the inspector needs " + suiteLab + "'s function suite for " + name);
-        auto it = probes_.find(name);
-        if (it == probes_.end()) it = probes_.emplace(name, compileProbe(lab_, *suite, dir_)).first;
-        std::vector<FunctionCase> cases(inputs.size());
-        for (size_t i = 0; i < inputs.size(); ++i) cases[i].in = inputs[i];
-        if (!bind) return runProbe(*suite, it->second, cases);
-        FunctionSuite rebound = *suite;
-        rebound.bind = bind;
-        return runProbe(rebound, it->second, cases);
-    }
+                             const std::function<std::shared_ptr<void>(Program&)>& bind = nullptr);
+    // A program by what it is made of, compiled at its first use.
+    Program& program(const std::string& key, const std::function<Program()>& compile);
+    // The request's scene, its textures loaded once for every render of this trace.
+    SceneRenderer& renderer(const InspectRequest& q);
     const Lab& lab() const { return lab_; }
     const std::string& dir() const { return dir_; }
     Outputs call(const std::string& name, const std::vector<Value>& in) { return run(labOf(name), name, {in})[0]; }
@@ -77,8 +75,10 @@ class Functions {
         return lab_.id == "04-diamond" && !findFunctionSuite("04-diamond", name) ? "03-mirror" : lab_.id;
     }
     const Lab& lab_;
-    std::string dir_;
-    std::map<std::string, Program> probes_;
+    std::string dir_, sources_;
+    InspectorCache own_, *cache_;
+    std::unique_ptr<SceneRenderer> renderer_;
+    const Scene* rendered_ = nullptr;
 };
 
 // A row of the inspector's table, before the student's and the solution's
@@ -114,8 +114,7 @@ double angle(glm::vec3 a, glm::vec3 b);  // between a and b, in degrees
 // float target: what the rasterizer interpolated (alpha 2 where covered),
 // or any expression of it, derivatives included.
 // `step`: the one drawn (-1: the request's); what it binds follows it.
-Image renderVarying(const Lab& lab, const InspectRequest& q, const std::string& dir, const std::string& main,
-                    int step = -1);
+Image renderVarying(Functions& f, const InspectRequest& q, const std::string& main, int step = -1);
 
 // Where the scene's object covers the pixel: the point and the normal the
 // rasterizer interpolated there, in model space (labs 3 and 4).
@@ -123,7 +122,7 @@ struct Surface {
     bool covered = false;
     glm::vec3 p{0}, nModel{0};
 };
-Surface surfaceAt(const Lab& lab, const InspectRequest& q, const std::string& dir);
+Surface surfaceAt(Functions& f, const InspectRequest& q);
 
 // Rows that would state a task's answer (the lecture's seam candidates,
 // why a ray misses a picture) come only from the instructor's repository:

@@ -98,7 +98,7 @@ Traced surfaceRows(const Surface& at) {
 Traced traceMirror(Functions& f, const InspectRequest& q) {
     const Scene& scene = *q.scene;
     Setup setup = setupOf(scene);
-    const Surface at = surfaceAt(f.lab(), q, f.dir());
+    const Surface at = surfaceAt(f, q);
     Traced t = surfaceRows(at);
     if (!at.covered) return t;
     vec3 n = f.v3("surfaceNormal", {at.nModel});
@@ -225,7 +225,7 @@ void tracePath(Functions& f, const InspectRequest& q, const Surface& at, vec3 n,
 
 Traced traceStone(Functions& f, const InspectRequest& q) {
     Setup setup = setupOf(*q.scene);
-    const Surface at = surfaceAt(f.lab(), q, f.dir());
+    const Surface at = surfaceAt(f, q);
     Traced t = surfaceRows(at);
     if (!at.covered) return t;
     vec3 n = f.v3("surfaceNormal", {at.nModel});

@@ -119,12 +119,12 @@ bool isBorder(const Outputs& o, vec4 border) {
 Traced traceFilters(Functions& f, const InspectRequest& q) {
     const Scene& scene = *q.scene;
     Traced t;
-    const vec4 at = pixel(renderVarying(f.lab(), q, f.dir(), kTexCoords), q);
+    const vec4 at = pixel(renderVarying(f, q, kTexCoords), q);
     t.covered = at.w == 2.0f;
     if (!t.covered) return t;
     const TextureDesc* tex = scene.texture("tex1");
     if (!tex) throw Error(where(scene.path) + "the inspector follows tex1, and this scene has none");
-    const vec4 steps = pixel(renderVarying(f.lab(), q, f.dir(), kTexCoordSteps), q);
+    const vec4 steps = pixel(renderVarying(f, q, kTexCoordSteps), q);
     const vec2 uv(at), dx(steps.x, steps.y), dy(steps.z, steps.w);
     const Twin twin = twinOf(scene, *tex);
     const ivec2 size(twin.width, twin.height), wrap(int(tex->sampler.wrapS), int(tex->sampler.wrapT));
@@ -172,7 +172,7 @@ Traced traceFilters(Functions& f, const InspectRequest& q) {
     t.rows.push_back({"sampleNearest on tex1", mineNearest, ""});
     t.rows.push_back({"sampleBilinear on tex1", mineBilinear, ""});
     t.rows.push_back({"sampleTrilinear on tex1", mineTrilinear, ""});
-    const vec4 hardware = pixel(renderVarying(f.lab(), q, f.dir(), kHardware, 1), q);
+    const vec4 hardware = pixel(renderVarying(f, q, kHardware, 1), q);
     t.rows.push_back({"GL's texture(tex1, uv), with tex1's filters", values4(hardware), ""});
 
     t.checks.push_back({"lambda is a number", std::isfinite(lambda), format("lambda = %g", lambda)});
@@ -203,13 +203,13 @@ Traced traceFaces(Functions& f, const InspectRequest& q) {
 in vec3 pModel; out vec4 outColor;
 void main() { outColor = vec4(pModel, 2.0); }
 )";
-    const vec4 at = pixel(renderVarying(f.lab(), q, f.dir(), kPoint), q);
+    const vec4 at = pixel(renderVarying(f, q, kPoint), q);
     t.covered = at.w == 2.0f;
     if (!t.covered) return t;
     const vec3 p(at);
     t.rows.push_back({"pModel (as interpolated)", values(p), format("length %.5g", glm::length(p))});
     if (square) {
-        const vec4 st = pixel(renderVarying(f.lab(), q, f.dir(), kTexCoords), q);
+        const vec4 st = pixel(renderVarying(f, q, kTexCoords), q);
         t.rows.push_back({"texCoords (the lecture's table, as interpolated)", values(vec2(st)), ""});
         const vec2 naive((p.x + 1) * 0.5f, (p.y + 1) * 0.5f);  // common.glsl's squareNaiveTexCoords
         t.rows.push_back({"naive st from the position", values(naive), ""});
@@ -225,7 +225,7 @@ void main() { outColor = vec4(pModel, 2.0); }
         "in vec3 pModel; out vec4 outColor;\n"
         "void main() { vec2 uv = sphereTexCoordsLatLong(pModel); "
         "outColor = vec4(dFdx(uv), dFdy(uv)); }\n";
-    const vec4 d = pixel(renderVarying(f.lab(), q, f.dir(), steps), q);
+    const vec4 d = pixel(renderVarying(f, q, steps), q);
     t.rows.push_back({"(u, v)'s step to the next pixel right and down", values4(d),
                       std::fabs(d.x) > 0.5f || std::fabs(d.z) > 0.5f ? "u jumps here: the seam" : ""});
     t.checks.push_back({"u lies in [0, 1)", uv[0] >= 0 && uv[0] < 1, format("u = %.7g", uv[0])});

@@ -164,6 +164,9 @@ struct Runner {
         installInput();
     }
 
+    // What the inspector keeps compiled goes while the window's context is current.
+    ~Runner() { options.inspector = nullptr; }
+
     void redraw() { framesToDraw = kSettleFrames; }
 
     void loadCurrentScene(int wantedStep) {

@@ -44,7 +44,7 @@ void seamCandidates(Functions& f, const InspectRequest& q, Traced& t) {
         "    float twin = fract(u + 0.5) - 0.5;\n"
         "    outColor = vec4(u, twin, fwidth(u), fwidth(twin)); }\n";
     glm::vec4 c;
-    renderVarying(f.lab(), q, f.dir(), main).get(q.x, q.y, &c.x, 4);
+    renderVarying(f, q, main).get(q.x, q.y, &c.x, 4);
     t.rows.push_back({"seam candidate u, and its step (fwidth)", {c.x, c.z}, ""});
     t.rows.push_back({"seam candidate fract(u + 1/2) - 1/2, and its step", {c.y, c.w}, ""});
     t.rows.push_back({"the candidate to filter by (the smaller step)",
