@@ -153,8 +153,9 @@ Traced traceFilters(Functions& f, const InspectRequest& q) {
                    ? what
                    : format("names no texel: it returned (%.3g, %.3g, %.3g, %.3g)", o[0], o[1], o[2], o[3]);
     };
-    t.rows.push_back(
-        {"NEAREST at level 0 reads texel (i, j)", {n.x, n.y}, isBorder(nearest, border) ? "the border colour" : ""});
+    t.rows.push_back({"NEAREST at level 0 reads texel (i, j)",
+                      {n.x, n.y},
+                      named(nearest, isBorder(nearest, border) ? "the border colour" : "")});
     t.rows.push_back(
         {"LINEAR at level 0 reads between texels, at (i + alpha, j + beta)",
          {b.x, b.y},

@@ -134,9 +134,10 @@ PanelRequests drawRunnerPanel(PanelView& v, int height) {
 bool drawInspectionPanel(const Inspection& in, int width, int height, bool lecture) {
     // At the right, as wide as its table, at most half the window.
     ImGui::SetNextWindowPos(ImVec2(float(width) - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(float(width) * 0.55f, float(height) * 0.7f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(float(width) * 0.6f, 0),
+                                        ImVec2(float(width) * 0.6f, float(height) * 0.7f));
     bool open = true;
-    beginPanel("inspector", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar, lecture);
+    beginPanel("inspector", &open, ImGuiWindowFlags_AlwaysAutoResize, lecture);
     ImGui::TextWrapped("%s", in.heading.c_str());
     const ImVec4 red(1, 0.4f, 0.4f, 1), dim = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
     if (!in.error.empty()) {
@@ -149,11 +150,13 @@ bool drawInspectionPanel(const Inspection& in, int width, int height, bool lectu
     if (in.error.empty() && in.covered) {
         const bool besides = std::any_of(in.quantities.begin(), in.quantities.end(),
                                          [](const InspectedQuantity& q) { return !q.solution.empty(); });
-        if (ImGui::BeginTable("quantities", besides ? 4 : 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
-            ImGui::TableSetupColumn("quantity");
-            ImGui::TableSetupColumn("yours");
-            if (besides) ImGui::TableSetupColumn("solution");
-            ImGui::TableSetupColumn("");
+        // Columns share the panel's width; a long name or value wraps in its cell.
+        if (ImGui::BeginTable("quantities", besides ? 4 : 3,
+                              ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+            ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthStretch, 3);
+            ImGui::TableSetupColumn("yours", ImGuiTableColumnFlags_WidthStretch, 2.2f);
+            if (besides) ImGui::TableSetupColumn("solution", ImGuiTableColumnFlags_WidthStretch, 2.2f);
+            ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.6f);
             ImGui::TableHeadersRow();
             // A picture the ray misses keeps one row, its s and why; the rest is for hits.
             std::set<std::string> missed;
@@ -168,18 +171,18 @@ bool drawInspectionPanel(const Inspection& in, int width, int height, bool lectu
                     continue;
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(q.name.c_str());
+                ImGui::TextWrapped("%s", q.name.c_str());
                 ImGui::TableNextColumn();
                 if (q.differs) ImGui::PushStyleColor(ImGuiCol_Text, red);
-                ImGui::TextUnformatted(q.yours.empty() ? "-" : shortNumbers(q.yours).c_str());
+                ImGui::TextWrapped("%s", q.yours.empty() ? "-" : shortNumbers(q.yours).c_str());
                 if (q.differs) ImGui::PopStyleColor();
                 if (besides) {
                     ImGui::TableNextColumn();
-                    ImGui::TextUnformatted(shortNumbers(q.solution).c_str());
+                    ImGui::TextWrapped("%s", shortNumbers(q.solution).c_str());
                 }
                 ImGui::TableNextColumn();
                 ImGui::PushStyleColor(ImGuiCol_Text, dim);
-                ImGui::TextUnformatted(q.note.c_str());
+                ImGui::TextWrapped("%s", q.note.c_str());
                 ImGui::PopStyleColor();
             }
             ImGui::EndTable();

@@ -47,9 +47,11 @@ void seamCandidates(Functions& f, const InspectRequest& q, Traced& t) {
     renderVarying(f, q, main).get(q.x, q.y, &c.x, 4);
     t.rows.push_back({"seam candidate u, and its step (fwidth)", {c.x, c.z}, ""});
     t.rows.push_back({"seam candidate fract(u + 1/2) - 1/2, and its step", {c.y, c.w}, ""});
+    // The twin only where it is clearly the smaller: away from the seam both steps are the same.
+    const bool twin = c.w < 0.5f * c.z;
     t.rows.push_back({"the candidate to filter by (the smaller step)",
-                      {c.z <= c.w ? 1.0 : 2.0},
-                      c.z <= c.w ? "u itself" : "the twin: u jumps across this pixel"});
+                      {twin ? 2.0 : 1.0},
+                      twin ? "the twin: u jumps across this pixel's block" : "u itself"});
 }
 
 const bool registered = registerTraceExtra("03-mirror", whyMisses) && registerTraceExtra("04-diamond", whyMisses) &&

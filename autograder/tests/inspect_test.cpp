@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "autograder/plan.h"
 #include "autograder/probe.h"
@@ -203,6 +206,77 @@ TEST(Inspect, RenderInspectPrintsTextOrJsonAndRefusesABadPixel) {
         << test::readFile(dir + "/bad.txt");
     EXPECT_EQ(test::run(cmd + "> " + dir + "/none.txt 2>&1"), 1);
     EXPECT_NE(test::readFile(dir + "/none.txt").find("give -o FILE"), std::string::npos);
+}
+
+// Every decimal number in `text`, with the handouts' minus sign read as one;
+// "section 2.2" is a reference, not a number.
+std::vector<std::pair<double, int>> decimals(std::string text) {
+    for (size_t at; (at = text.find("\xe2\x88\x92")) != std::string::npos;) text.replace(at, 3, "-");
+    std::vector<std::pair<double, int>> out;
+    std::regex number("-?[0-9]+\\.([0-9]+)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
+        const size_t at = size_t(it->position());
+        if (at >= 8 && text.compare(at - 8, 8, "section ") == 0) continue;
+        if (at > 0 && (std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '.')) continue;
+        out.emplace_back(std::stod(it->str()), int((*it)[1].length()));
+    }
+    return out;
+}
+
+// Every number the inspector printed: the values, and those in its notes and checks.
+std::vector<double> printed(const nlohmann::json& j) {
+    std::vector<double> out;
+    auto fromText = [&](const std::string& t) {
+        for (auto [v, digits] : decimals(t)) out.push_back(v);
+    };
+    for (const auto& q : j["quantities"]) {
+        for (double v : q["yours"]) out.push_back(v);
+        if (q.contains("note")) fromText(q["note"]);
+    }
+    for (const auto& c : j["checks"]) fromText(c["detail"]);
+    return out;
+}
+
+// Each handout's worked example is what `render --inspect` prints with the
+// solution: every number in the paragraph that gives the command is one it
+// prints, to the digits written. Nothing in it is computed by hand.
+TEST(Inspect, EachHandoutsWorkedExampleIsWhatRenderInspectPrints) {
+    if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
+    for (const Lab& lab : allLabs()) {
+        const std::string md = test::readFile(kRoot + "/docs/labs/" + lab.id + ".md");
+        test::TempDir dir;
+        std::smatch m;
+        if (std::regex_search(md, m, std::regex("Save this as `q.toml`:\\s*```toml\\n([^`]*)```")))
+            std::ofstream(dir.path + "/q.toml") << m[1];
+        int examples = 0;
+        size_t start = 0;
+        while (start < md.size()) {
+            size_t end = md.find("\n\n", start);
+            if (end == std::string::npos) end = md.size();
+            const std::string paragraph = md.substr(start, end - start);
+            start = end + 2;
+            std::smatch c;
+            if (!std::regex_search(paragraph, c, std::regex("`\\./texmap (render [^`]*--inspect [0-9]+,[0-9]+)`")))
+                continue;
+            examples++;
+            const std::string command = std::regex_replace(c[1].str(), std::regex("\\s+"), " ");
+            ASSERT_EQ(test::run("cd " + dir.path + " && " + TEXMAP_BINARY + " " + command +
+                                " --solution --json > out.json 2> err.txt"),
+                      0)
+                << command << ": " << test::readFile(dir.path + "/err.txt");
+            const std::vector<double> values = printed(nlohmann::json::parse(test::readFile(dir.path + "/out.json")));
+            std::string text = paragraph;
+            text.erase(size_t(c.position()), size_t(c.length()));  // the command's own numbers
+            for (auto [number, digits] : decimals(text)) {
+                const double half = 0.5 * std::pow(10.0, -digits) * 1.0001;
+                bool found =
+                    std::any_of(values.begin(), values.end(), [&](double v) { return std::fabs(v - number) <= half; });
+                EXPECT_TRUE(found) << lab.id << ": " << number << " in the example of `" << command
+                                   << "` is not what it prints";
+            }
+        }
+        EXPECT_GE(examples, 1) << lab.id << "'s handout has no worked example from render --inspect";
+    }
 }
 
 }  // namespace
