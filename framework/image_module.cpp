@@ -25,29 +25,33 @@ void useOneThread() {
     (void)once;
 }
 
+// Straight from the file, not through OpenImageIO's image cache: the cache
+// would hand back a file's first reading after it was written again (a test's
+// render, a screenshot, a golden made anew).
 bool readImage(const char* path, texmap::Image* image, std::string* error) {
     useOneThread();
-    OIIO::ImageBuf file(path);
-    // read() forces the whole file through the decoder now, so a corrupt file
-    // is reported here and not as garbage pixels later.
-    if (!file.read(0, 0, true, OIIO::TypeDesc::FLOAT) || file.has_error()) {
-        *error = "cannot read image: " + file.geterror();
+    auto file = OIIO::ImageInput::open(path);
+    if (!file) {
+        *error = "cannot read image: " + OIIO::geterror();
         return false;
     }
-    const OIIO::ImageSpec& spec = file.spec();
+    const OIIO::ImageSpec spec = file->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
         *error = "image has no pixels";
         return false;
     }
     image->width = spec.width, image->height = spec.height, image->channels = spec.nchannels;
-    image->isFloat = isFloatType(file.nativespec().format);
+    image->isFloat = isFloatType(spec.format);
     image->pixels.assign(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels), 0.0f);
-    if (!file.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image->pixels.data())) {
-        *error = "cannot read image: " + file.geterror();
+    // The whole file through the decoder now, so a corrupt file is reported
+    // here and not as garbage pixels later.
+    if (!file->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image->pixels.data()) || file->has_error()) {
+        *error = "cannot read image: " + file->geterror();
         return false;
     }
+    file->close();
     // 16-bit files come in as 8 bits: the framework's integer images are 8-bit.
-    if (!image->isFloat && file.nativespec().format.basetype != OIIO::TypeDesc::UINT8)
+    if (!image->isFloat && spec.format.basetype != OIIO::TypeDesc::UINT8)
         for (float& v : image->pixels) v = texmap::unorm8ToFloat(texmap::floatToUnorm8(v));
     return true;
 }

@@ -61,6 +61,23 @@ TEST(Image, FailedWriteLeavesNothingBehind) {
     EXPECT_EQ(files, 1);  // only the folder that was already there
 }
 
+// A file read once and then written again (a test's render, a screenshot)
+// reads back as it is now, however soon after: nothing is kept of the first.
+TEST(Image, AFileWrittenAgainReadsAsItIsNow) {
+    test::TempDir dir;
+    const std::string path = dir.path + "/again.png";
+    for (int round = 0; round < 3; ++round) {
+        const int size = 4 + 4 * round;
+        Image image(size, size, 4, false);
+        for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = i % 4 == 3 ? 1.0f : float(round) / 4;
+        saveImage(image, path);
+        Image read = loadImage(path);
+        ASSERT_EQ(read.width, size) << "round " << round;
+        ASSERT_EQ(read.height, size) << "round " << round;
+        EXPECT_NEAR(read.pixels[0], float(round) / 4, 1.0 / 255) << "round " << round;
+    }
+}
+
 TEST(Image, CountsNonFinitePixels) {
     Image image(3, 1, 4, true);
     const float ok[4] = {0, 0, 0, 1}, nan[4] = {0, NAN, 0, 1}, inf[4] = {0, 0, 0, INFINITY};
