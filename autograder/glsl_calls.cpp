@@ -4,6 +4,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <cstddef>
 #include <mutex>
 #include <sstream>
 
@@ -77,6 +78,12 @@ const std::map<std::string, std::string> kAliases = {{"texture2D", "texture"},
 const TBuiltInResource& limits() {
     static const TBuiltInResource r = [] {
         TBuiltInResource l{};
+        // Every int limit (all the fields before `limits`; releases add some)
+        // a generous 64 first, so no stage's built-in arrays are empty; the
+        // ones that matter to our shaders are set below.
+        static_assert(offsetof(TBuiltInResource, limits) % sizeof(int) == 0, "ints before the bools");
+        int* each = reinterpret_cast<int*>(&l);
+        for (size_t i = 0; i < offsetof(TBuiltInResource, limits) / sizeof(int); ++i) each[i] = 64;
         l.maxLights = 8, l.maxClipPlanes = 8, l.maxTextureUnits = 32, l.maxTextureCoords = 32;
         l.maxVertexAttribs = 16, l.maxVertexUniformComponents = 4096, l.maxVaryingFloats = 128;
         l.maxVertexTextureImageUnits = 32, l.maxCombinedTextureImageUnits = 96, l.maxTextureImageUnits = 32;
@@ -209,6 +216,24 @@ GlslCallGraph readCallGraph(const std::string& preamble, const std::vector<Shade
     Collector collector(graph, names);
     if (TIntermNode* root = shader.getIntermediate()->getTreeRoot()) root->traverse(&collector);
     return graph;
+}
+
+std::string glslDialectErrors(GlslDialect dialect, bool fragment, const std::string& defines,
+                              const std::vector<ShaderFile>& files) {
+    static std::once_flag initialised;
+    std::call_once(initialised, [] { InitializeProcess(); });
+    std::vector<std::string> names, texts = {versionPreamble(dialect) + defines};
+    for (const ShaderFile& f : files) names.push_back(f.path), texts.push_back(spliceLines(f.text) + "\n");
+    std::vector<const char*> strings, labels = {"<preamble>"};
+    std::vector<int> lengths;
+    for (const std::string& t : texts) strings.push_back(t.c_str()), lengths.push_back(int(t.size()));
+    for (const std::string& n : names) labels.push_back(n.c_str());
+    TShader shader(fragment ? EShLangFragment : EShLangVertex);
+    shader.setStringsWithLengthsAndNames(strings.data(), lengths.data(), labels.data(), int(strings.size()));
+    const bool es = dialect == GlslDialect::Es300;
+    // The version line in string 0 decides; forward compatible as a strict driver is.
+    if (shader.parse(&limits(), es ? 300 : 330, es ? EEsProfile : ECoreProfile, false, true, EShMsgDefault)) return "";
+    return mappedLog(shader.getInfoLog(), names);
 }
 
 std::vector<std::string> forbiddenCalls(const GlslCallGraph& graph, const std::string& from,

@@ -29,6 +29,13 @@ struct GlslCallGraph {
 // glslang's first messages, mapped to the files, when it does not parse.
 GlslCallGraph readCallGraph(const std::string& preamble, const std::vector<ShaderFile>& files);
 
+// Why one stage (`fragment`, else vertex) of `files` after `preamble` does
+// not compile as GLSL `dialect`, checked by glslang as a driver of it would;
+// "" where it compiles. For the shaders that must run in both GL 3.3 and
+// WebGL2 (GLSL ES 3.00).
+std::string glslDialectErrors(GlslDialect dialect, bool fragment, const std::string& defines,
+                              const std::vector<ShaderFile>& files);
+
 // Builds glslang's tables of built-ins now (a first parse costs some 40 ms,
 // later ones a few): called before forking workers, each inherits them.
 void prepareCallGraphs();

@@ -86,9 +86,26 @@ static std::string infoLog(GLuint object, bool isProgram) {
     return log;
 }
 
+static GlslDialect dialect = GlslDialect::Core330;
+
+std::string versionPreamble(GlslDialect d) {
+    // ES has no default float precision in fragment shaders: every float and
+    // int is highp, as GL 3.3's are.
+    return d == GlslDialect::Core330 ? "#version 330 core\n"
+                                     : "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+}
+
+void setGlslDialect(GlslDialect d) {
+    dialect = d;
+}
+
+GlslDialect glslDialect() {
+    return dialect;
+}
+
 static GLuint compileStage(GLenum stage, const std::vector<ShaderFile>& files, const std::string& defines,
                            std::string& errors) {
-    std::vector<std::string> parts{"#version 330 core\n" + defines};
+    std::vector<std::string> parts{versionPreamble(dialect) + defines};
     std::vector<std::string> paths;
     for (size_t i = 0; i < files.size(); ++i) {
         // "#line L N": the next line is line L of source string N. Mesa logs

@@ -81,6 +81,14 @@ class Program {
 };
 
 // Compiles and links; throws ShaderError with every message mapped to its file and line.
+// The GLSL every shader of ours is written in is the part GL 3.3 core and
+// OpenGL ES 3.00 (WebGL2) share; the program puts the version line, and for
+// ES the precision statements, in front. Native builds compile as 3.30 core.
+enum class GlslDialect { Core330, Es300 };
+std::string versionPreamble(GlslDialect dialect);
+void setGlslDialect(GlslDialect dialect);  // for every program compiled after (the web build: Es300)
+GlslDialect glslDialect();
+
 Program compileProgram(const std::vector<ShaderFile>& vertex, const std::vector<ShaderFile>& fragment,
                        const std::string& defines = "");
 // Reads the files (Error naming any that is missing) and compiles them.

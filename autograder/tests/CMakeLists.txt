@@ -27,7 +27,8 @@ grader_test(functions_test "quick;gl")
 grader_test(probe_test "quick;gl")
 grader_test(tasks_test "quick")
 grader_test(mirror_reference_test "quick;gl")
-grader_test(inspect_test "quick;gl")  # issue 30: the inspector against the probes and the lecture
+grader_test(inspect_test "quick;gl")
+grader_test(dialect_test "quick")  # issue 31: one GLSL source for GL 3.3 and WebGL2  # issue 30: the inspector against the probes and the lecture
 grader_test(diamond_reference_test "gl;slow")
 grader_test(rules_test "slow;gl")
 grader_test(feedback_test "slow;gl")  # issue 26: root causes, isolation, hint levels, handout claims

@@ -183,11 +183,13 @@ void main() {
 #if STEP == 7 && DISPERSION
     // The fire: red, green and blue each refracted by diamond's own index
     // at 650, 550 and 450 nm, each channel from its own path.
-    outColor = vec4(1.0);
+    // A local colour: GLSL ES (WebGL2) indexes a fragment output by constants only.
+    vec4 fire = vec4(1.0);
     for (int ch = 0; ch < channelCount; ++ch) {
         float lambda = ch == 0 ? 0.65 : ch == 1 ? 0.55 : 0.45;
-        outColor[ch] = stoneColor(pModel, n, v, diamondIndex(lambda), mirror)[ch];
+        fire[ch] = stoneColor(pModel, n, v, diamondIndex(lambda), mirror)[ch];
     }
+    outColor = fire;
 #else
     outColor = stoneColor(pModel, n, v, index, mirror);
 #endif
