@@ -30,6 +30,19 @@ set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXMAP_IMAGE_MODULE=\"$<TARGET_FILE:texmap_image_module>\";TEXMAP_IMAGE_MODULE_NAME=\"$<TARGET_FILE_NAME:texmap_image_module>\"")
 add_dependencies(texmap_framework texmap_image_module)
 
+# The image module without OpenImageIO (image_module_stb.cpp), which the
+# browser build links in: built natively only where the distribution's stb
+# headers are (libstb-dev, a [test] package), for the test that holds it to
+# the OpenImageIO module's pixels.
+find_path(STB_INCLUDE_DIR stb/stb_image.h)
+if(STB_INCLUDE_DIR)
+  add_library(texmap_image_module_stb MODULE image_module_stb.cpp)
+  target_compile_options(texmap_image_module_stb PRIVATE ${TEXMAP_WARNINGS})
+  target_include_directories(texmap_image_module_stb PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(texmap_image_module_stb SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  set_target_properties(texmap_image_module_stb PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
+
 if(TEXMAP_HAVE_TESTS)
   add_subdirectory(tests)
 endif()
