@@ -70,10 +70,12 @@ TEST(ImageModules, WhatEitherWritesBothReadAlike) {
         const Image reads[4] = {loadImage(byStb), stbRead(byStb), loadImage(byNative), stbRead(byNative)};
         // Translucent: within one 8-bit step, the two libraries rounding the division by alpha their own ways.
         const double step = opaque ? 1e-6 : 1.01 / 255;
-        for (const Image& r : reads)
+        for (const Image& r : reads) {
             EXPECT_LE(largestDifference(r, reads[0]), step) << (opaque ? "opaque" : "translucent");
-        if (opaque)
-            for (const Image& r : reads) EXPECT_TRUE(r.pixels == image.pixels) << "an opaque image round trips exactly";
+            if (opaque) {
+                EXPECT_TRUE(r.pixels == image.pixels) << "an opaque image round trips exactly";
+            }
+        }
     }
 }
 
