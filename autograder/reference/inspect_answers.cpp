@@ -35,7 +35,7 @@ void whyMisses(Functions&, const InspectRequest&, Traced& t) {
 
 // The lecture's seam fix: u and its twin u - 1/2 wrapped to [-1/2, 1/2),
 // each with its own step to the next pixel; the smaller step is the one to
-// filter by.
+// filter by. At step 5, which of the two the folder's sampleSeamless used.
 void seamCandidates(Functions& f, const InspectRequest& q, Traced& t) {
     if (q.step <= 2) return;
     const std::string main =
@@ -52,6 +52,25 @@ void seamCandidates(Functions& f, const InspectRequest& q, Traced& t) {
     t.rows.push_back({"the candidate to filter by (the smaller step)",
                       {twin ? 2.0 : 1.0},
                       twin ? "the twin: u jumps across this pixel's block" : "u itself"});
+    // Which one the folder's own sampleSeamless filtered by: its colour beside
+    // a lookup with each candidate's steps. Where the seam is not, both agree.
+    if (q.step != 5 || !twin) return;
+    const std::string chosen =
+        "in vec3 pModel; out vec4 outColor; uniform sampler2D tex1;\n"
+        "void main() { vec2 uv = sphereTexCoordsLatLong(pModel);\n"
+        "    vec4 yours = sampleSeamless(tex1, uv);\n"
+        "    vec2 twin = vec2(fract(uv.x + 0.5) - 0.5, uv.y);\n"
+        "    vec4 byU = textureGrad(tex1, uv, dFdx(uv), dFdy(uv));\n"
+        "    vec4 byTwin = textureGrad(tex1, uv, dFdx(twin), dFdy(twin));\n"
+        "    outColor = vec4(distance(yours, byU), distance(yours, byTwin), 0.0, 2.0); }\n";
+    glm::vec4 d;
+    renderVarying(f, q, chosen).get(q.x, q.y, &d.x, 4);
+    const char* which = d.y < 1e-3f && d.y < d.x   ? "the twin's, as it should here"
+                        : d.x < 1e-3f && d.x < d.y ? "u's own: the level of the whole texture width"
+                                                   : "neither candidate's";
+    t.rows.push_back({"sampleSeamless's colour, off a lookup by u and by the twin",
+                      {d.x, d.y},
+                      std::string("it filtered by ") + which});
 }
 
 const bool registered = registerTraceExtra("03-mirror", whyMisses) && registerTraceExtra("04-diamond", whyMisses) &&

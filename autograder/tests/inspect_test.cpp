@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "autograder/mistakes.h"
 #include "autograder/plan.h"
 #include "autograder/probe.h"
 #include "autograder/reference/picture_reference.h"
@@ -206,6 +207,30 @@ TEST(Inspect, RenderInspectPrintsTextOrJsonAndRefusesABadPixel) {
         << test::readFile(dir + "/bad.txt");
     EXPECT_EQ(test::run(cmd + "> " + dir + "/none.txt 2>&1"), 1);
     EXPECT_NE(test::readFile(dir + "/none.txt").find("give -o FILE"), std::string::npos);
+}
+
+// At the seam, the inspector says which candidate the folder's own
+// sampleSeamless filtered by: the twin for the solution, u's own for a known
+// mistake that never takes the twin.
+TEST(Inspect, AtTheSeamItSaysWhichCandidateSampleSeamlessFilteredBy) {
+    if (!test::haveSolutions()) GTEST_SKIP() << "no solutions/ here";
+    auto context = createHeadless();
+    const Lab& lab = findLab("02-faces");
+    Inspected solution = inspectScene("02-faces", "seam", 5, 74, 80);
+    EXPECT_NE(row(solution.found, "sampleSeamless's colour, off a lookup by u and by the twin").note.find("the twin's"),
+              std::string::npos)
+        << inspectionText(solution.found);
+    test::TempDir dir;
+    for (const SolutionChange& m : loadMistakes(lab))
+        if (m.name == "seam-unfixed") writeMistake(lab, m, shaderDir(lab, true, ""), dir.path + "/02-faces");
+    Scene scene = loadScene(lab.folder() + "/scenes/seam.toml");
+    InspectRequest q;
+    q.scene = &scene, q.step = 5, q.x = 74, q.y = 80, q.shaders = dir.path + "/02-faces";
+    for (const LabParam& p : lab.params) q.params[p.name] = p.value;
+    Inspection mistake = inspectPixel(lab, q);
+    const InspectedQuantity& chosen = row(mistake, "sampleSeamless's colour, off a lookup by u and by the twin");
+    EXPECT_NE(chosen.note.find("u's own"), std::string::npos) << inspectionText(mistake);
+    EXPECT_TRUE(chosen.differs);
 }
 
 // Every decimal number in `text`, with the handouts' minus sign read as one;
