@@ -1,6 +1,6 @@
 add_library(texmap_framework STATIC
   error.cpp files.cpp format.cpp gl.cpp lecture_calls.cpp context.cpp context_osmesa.cpp context_egl.cpp context_window.cpp
-  window.cpp calls_panel.cpp scene_panel.cpp runner_panel.cpp
+  window.cpp calls_panel.cpp scene_panel.cpp runner_panel.cpp runner_inspector.cpp
   image.cpp texture.cpp procedural.cpp framebuffer.cpp program.cpp buffer.cpp
   mesh.cpp camera.cpp scene.cpp lab.cpp renderer.cpp runner.cpp view_readout.cpp inspection.cpp room.cpp)
 # Every include names its header from the repository's top ("framework/lab.h"),

@@ -22,6 +22,7 @@
 #include "framework/lab.h"
 #include "framework/renderer.h"
 #include "framework/room.h"
+#include "framework/runner_inspector.h"
 #include "framework/runner_panel.h"
 #include "framework/scene_panel.h"
 #include "framework/view_readout.h"
@@ -107,9 +108,8 @@ struct Runner {
     // only in the picture that fills the window, never in the graded one.
     std::unique_ptr<RoomOverlay> room;
     bool showRoom = false;
-    Inspection inspection;     // the right-clicked pixel's, until another
-    std::string inspectedKey;  // what it was computed for: again when that changes
-    std::string shaders;       // the student files' folder shown
+    WindowInspector inspector;  // the right-clicked pixel's numbers, until another
+    std::string shaders;        // the student files' folder shown
     // A measure of the picture shown, where a layer above adds one (lab 1's
     // error against its ground truth), and the scene's own draw time.
     std::unique_ptr<ViewReadout> readout;
@@ -149,6 +149,7 @@ struct Runner {
         std::string dir = shaderDir(lab, o.solution, o.shaders);
         checkStudentFiles(lab, dir);
         shaders = dir;
+        inspector = WindowInspector(std::move(options.inspector));  // the one owner of what it compiles
         room = std::make_unique<RoomOverlay>();
         showRoom = o.lecture;  // `demo` shows the room; the panel turns it on or off
         program = std::make_unique<ReloadingPrograms>(lab.programFiles(dir));
@@ -165,7 +166,7 @@ struct Runner {
     }
 
     // What the inspector keeps compiled goes while the window's context is current.
-    ~Runner() { options.inspector = nullptr; }
+    ~Runner() { inspector.release(); }
 
     void redraw() { framesToDraw = kSettleFrames; }
 
@@ -179,7 +180,7 @@ struct Runner {
         goldenShown.clear();
         scenePanel.reset(*scene);
         recordSetup = callsOpen;
-        inspection = Inspection{}, inspectedKey.clear();
+        inspector.clear();
     }
 
     // The renderer made again for the scene as it is now, the panel's sliders
@@ -301,46 +302,31 @@ struct Runner {
 
     void setStep(int s) { step = std::clamp(s, 1, lab.lastStep()); }
 
-    // The scene pixel under window point (x, y), if the image is there.
-    bool pixelUnder(double x, double y, int& px, int& py) const {
-        int w, h;
-        letterbox(lastWidth, lastHeight, w, h);
-        double u = (x - (lastWidth - w) / 2) / w, v = (y - (lastHeight - h) / 2) / h;
-        if (u < 0 || v < 0 || u >= 1 || v >= 1) return false;
-        px = int(u * scene->width), py = int(v * scene->height);
-        return true;
-    }
-
     // What the inspector was last asked depends on: asked again when it
     // changes. Not the camera: the rays stay where they are in the world,
     // and an orbit would ask again every frame.
-    std::string inspectKey() const {
-        return format("%d|%d|%d|%d|%zu", inspection.x, inspection.y, step, program->builds(), sceneIndex);
+    std::string inspectKey(int px, int py) const {
+        return format("%d|%d|%d|%d|%zu", px, py, step, program->builds(), sceneIndex);
     }
 
     void inspect(int px, int py) {
-        if (!options.inspector) return;
+        if (!inspector.available()) return;
         Scene shownScene = *scene;
         shownScene.camera = camera();
         for (TextureDesc& t : shownScene.textures) t.sampler = renderer->sampler(t.name);
         InspectRequest q;
         q.scene = &shownScene, q.step = step, q.params = renderer->params(), q.x = px, q.y = py;
         q.shaders = shaders, q.solution = options.solution;
-        try {
-            inspection = options.inspector(q);
-        } catch (const Error& e) {
-            inspection = Inspection{};
-            inspection.x = px, inspection.y = py, inspection.error = e.what();
-        }
-        inspectedKey = inspectKey();
-        std::printf("%s", inspectionText(inspection).c_str());
-        std::fflush(stdout);
+        inspector.ask(q, inspectKey(px, py));
         redraw();
     }
 
     void inspectAt(double x, double y) {
-        int px, py;
-        if (options.inspector && pixelUnder(x, y, px, py) && (px != inspection.x || py != inspection.y))
+        int w, h, px, py;
+        letterbox(lastWidth, lastHeight, w, h);
+        const Inspection& at = inspector.found();
+        if (inspector.available() && pixelUnder(x, y, lastWidth, lastHeight, w, h, *scene, px, py) &&
+            (px != at.x || py != at.y))
             inspect(px, py);
     }
     Camera camera() const { return view.moved ? view.orbit->camera() : scene->camera; }
@@ -427,7 +413,7 @@ struct Runner {
         if (view.showReference || view.showDifference) return;  // what is compared stays as drawn
         images.large->bind();
         if (showRoom) room->drawPictures(*scene, *renderer, camera(), w, h);
-        room->drawSegments(inspection.segments, camera(), w, h);
+        room->drawSegments(inspector.found().segments, camera(), w, h);
     }
 
     void presentImage(const Comparison& c, int width, int height) {
@@ -473,19 +459,9 @@ struct Runner {
     // The room's and the inspector's labels, where their points are drawn.
     void drawLabels(const Comparison& c, int width, int height) {
         if (!drawsLarge(c) || !images.large || view.showReference || view.showDifference) return;
-        int w = images.large->width(), h = images.large->height();
-        ImVec2 origin(float(width - w) / 2, float(height - h) / 2);
-        auto label = [&](glm::vec3 at, const std::string& text, ImU32 color) {
-            glm::vec2 p;
-            if (!projectToImage(at, camera(), w, h, p)) return;
-            ImGui::GetBackgroundDrawList()->AddText(ImVec2(origin.x + p.x + 3, origin.y + p.y - 14), color,
-                                                    text.c_str());
-        };
-        if (showRoom)
-            for (const PictureLabel& l : pictureLabels(*scene)) label(l.at, l.text, IM_COL32(255, 255, 255, 230));
-        for (const InspectedSegment& s : inspection.segments)
-            if (!s.label.empty())
-                label(s.to, s.label, IM_COL32(int(s.color.r * 255), int(s.color.g * 255), int(s.color.b * 255), 255));
+        const int w = images.large->width(), h = images.large->height();
+        drawOverlayLabels(*scene, camera(), showRoom, inspector.found(), w, h, float(width - w) / 2,
+                          float(height - h) / 2);
     }
 
     // The panels, in an ImGui frame; what the side panel asked for is done after.
@@ -512,13 +488,13 @@ struct Runner {
                          options.solution,
                          options.lecture};
             pv.room = scene->pictures.empty() ? nullptr : &showRoom;
-            pv.inspects = bool(options.inspector);
+            pv.inspects = inspector.available();
             asked = drawRunnerPanel(pv, height);
         }
         if (callsOpen) calls.draw(width, options.lecture, &callsOpen);
         drawLabels(c, width, height);
-        if (inspection.x >= 0 && !drawInspectionPanel(inspection, width, height, options.lecture))
-            inspection = Inspection{}, redraw();  // closed: the rays go too
+        if (inspector.active() && !drawInspectionPanel(inspector.found(), width, height, options.lecture))
+            inspector.clear(), redraw();  // closed: the rays go too
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         apply(asked);
@@ -555,7 +531,8 @@ struct Runner {
             framesToDraw--;
             updateGolden();
             if (recordSetup) recordSetup = false, recordSceneSetup();
-            if (inspection.x >= 0 && inspectKey() != inspectedKey) inspect(inspection.x, inspection.y);
+            const Inspection& asked = inspector.found();
+            if (inspector.stale(inspectKey(asked.x, asked.y))) inspect(asked.x, asked.y);
             const Comparison c = comparison();
             int builds = program->builds();
             renderImages(c, width, height);
