@@ -55,8 +55,6 @@ static int inspect(const Lab& lab, const Scene& scene, int step, const RenderOpt
         throw Error("--inspect: \"" + o.inspect + "\" is not a pixel X,Y (from the image's top-left)");
     InspectRequest q;
     q.scene = &scene, q.step = step, q.x = x, q.y = y, q.shaders = dir, q.solution = o.solution;
-    for (const LabParam& p : lab.params) q.params[p.name] = p.value;
-    for (const auto& [name, value] : scene.params) q.params[name] = float(value.value);
     Inspection found = inspectPixel(lab, q);
     std::fputs(o.json ? (inspectionJson(found).dump(2) + "\n").c_str() : inspectionText(found).c_str(), stdout);
     return found.error.empty() ? 0 : 1;

@@ -7,7 +7,8 @@
 #include "autograder/inspect_parts.h"
 #include "framework/error.h"
 #include "framework/format.h"
-#include "framework/mesh.h"
+#include "labs/03-mirror/pictures.h"
+#include "labs/04-diamond/stone.h"
 
 namespace texmap::inspector {
 namespace {
@@ -42,7 +43,7 @@ struct PictureHits {
 PictureHits hitPictures(Functions& f, const Scene& scene, const Setup& setup, vec3 p, vec3 d, const std::string& prefix,
                         const std::string& ray, Rows& rows) {
     PictureHits h;
-    for (size_t k = 0; k < scene.pictures.size() && k < 6; ++k) {
+    for (size_t k = 0; k < scene.pictures.size() && k < size_t(kMostPictures); ++k) {
         const PictureDesc& pic = scene.pictures[k];
         const std::string at = prefix + format("picture %zu", k + 1);
         mat4 w2p = f.matrix("world2picture", {pic.origin, pic.axisX, pic.axisY, pic.width, pic.height});
@@ -61,7 +62,7 @@ PictureHits hitPictures(Functions& f, const Scene& scene, const Setup& setup, ve
         h.s.push_back(s), h.xy.push_back(xy);
     }
     h.nearest = f.nearest(h.s, h.best);
-    rows.push_back({"nearest hit (nearer)",
+    rows.push_back({prefix + "nearest hit (nearer)",
                     {double(h.nearest + 1)},
                     h.nearest < 0 ? "none: the background" : format("picture %d", h.nearest + 1)});
     return h;
@@ -129,28 +130,14 @@ Traced traceMirror(Functions& f, const InspectRequest& q) {
 
 namespace {
 
-// The stone's planes as lab 4's lab.cpp hands them to lab.frag.
-std::vector<vec4> facetsOf(const std::string& mesh) {
-    std::vector<vec4> planes;
-    MeshData m = makeMesh(mesh);
-    for (size_t i = 0; i < m.indices.size(); i += 3) {
-        vec3 n = m.normals[m.indices[i]];
-        vec4 plane(n, glm::dot(n, m.positions[m.indices[i]]));
-        bool known = false;
-        for (const vec4& p : planes) known |= glm::length(p - plane) < 1e-5f;
-        if (!known) planes.push_back(plane);
-    }
-    return planes;
-}
-
 // One colour's path through the stone, as lab.frag's throughStone takes it.
-void tracePath(Functions& f, const InspectRequest& q, const Surface& at, vec3 n, vec3 v, float eta,
-               const std::string& channel, vec3 color, Traced& t) {
-    const Scene& scene = *q.scene;
-    Setup setup = setupOf(scene);
+// `bounces`: the most reflections inside, as lab.frag allows at this step.
+void tracePath(Functions& f, const Scene& scene, const Setup& setup, const Surface& at, vec3 n, vec3 v, float eta,
+               int bounces, const std::string& channel, vec3 color, Traced& t) {
     const std::string& mesh = scene.objects.at(0).mesh;
-    const bool faceted = mesh != "sphere" && mesh != "coarse-sphere";
-    const std::vector<vec4> facets = faceted ? facetsOf(mesh) : std::vector<vec4>{};
+    const bool faceted = isFaceted(mesh);
+    static const std::vector<vec4> none;
+    const std::vector<vec4>& facets = faceted ? facetsOf(mesh) : none;
     const std::string c = channel.empty() ? "" : channel + ": ";
     const double critical = eta > 1 ? std::asin(1.0 / eta) * kDegrees : 90;
     vec3 d = f.v3("refractLecture", {v, n, 1.0f / eta});
@@ -166,8 +153,7 @@ void tracePath(Functions& f, const InspectRequest& q, const Surface& at, vec3 n,
     vec3 p = at.p;
     bool left = d == vec3(0);
     if (left) d = f.v3("reflectEye", {n, v});
-    const int limit = q.step == 3 ? 0 : int(q.params.count("bounces") ? q.params.at("bounces") + 0.5f : 4);
-    for (int bounce = 0; !left && bounce <= limit; ++bounce) {
+    for (int bounce = 0; !left && bounce <= bounces; ++bounce) {
         vec3 nOut;
         float s;
         if (faceted) {
@@ -214,7 +200,7 @@ void tracePath(Functions& f, const InspectRequest& q, const Surface& at, vec3 n,
         d = reflected;
     }
     if (!left) {
-        t.rows.push_back({c + "trapped", {1}, format("still inside after %d bounces: TRAPPED_COLOR", limit)});
+        t.rows.push_back({c + "trapped", {1}, format("still inside after %d bounces: TRAPPED_COLOR", bounces)});
         return;
     }
     PictureHits h = hitPictures(f, scene, setup, p, d, c, "d", t.rows);
@@ -231,27 +217,34 @@ Traced traceStone(Functions& f, const InspectRequest& q) {
     vec3 n = f.v3("surfaceNormal", {at.nModel});
     vec3 v = f.v3("unitTowards", {at.p, setup.eyeModel});
     float cosine = glm::dot(n, v);
-    auto param = [&](const char* name, float fallback) { return q.params.count(name) ? q.params.at(name) : fallback; };
-    const float index = param("index", 2.4f);
+    // The lab's defaults, the scene's [params] and the window's sliders, as the renderer has them.
+    const std::map<std::string, float>& params = f.renderer(q).params();
+    const float index = params.at("index");
+    const int bounces = q.step == 3 ? 0 : int(params.at("bounces") + 0.5f);  // as lab.frag rounds it
+    const bool dispersion = q.step == 7 && params.at("dispersion") >= 0.5f;
     t.rows.push_back({"n = surfaceNormal(nModel)", values(n), ""});
     t.rows.push_back({"v = unitTowards(p, eye)", values(v), ""});
     t.rows.push_back({"c = n . v", {cosine}, std::isfinite(angle(n, v)) ? format("%.4g deg", angle(n, v)) : ""});
-    const bool fresnel = q.step == 5 || q.step == 6 || (q.step == 7 && param("fresnel", 1) >= 0.5f);
-    if (fresnel) {
-        t.rows.push_back({"schlick(c, 1/index)", {f.f("schlick", {cosine, 1.0f / index})}, "the mirror's share"});
-        t.rows.push_back({"fresnelExact(c, 1/index)", {f.f("fresnelExact", {cosine, 1.0f / index})}, ""});
-    }
+    const bool fresnel = q.step == 5 || q.step == 6 || (q.step == 7 && params.at("fresnel") >= 0.5f);
+    // The mirror's share, each colour by its own index where there is dispersion.
+    auto shares = [&](const std::string& c, float eta) {
+        t.rows.push_back({c + "schlick(c, 1/index)", {f.f("schlick", {cosine, 1.0f / eta})}, "the mirror's share"});
+        t.rows.push_back({c + "fresnelExact(c, 1/index)", {f.f("fresnelExact", {cosine, 1.0f / eta})}, ""});
+    };
+    if (fresnel && !dispersion) shares("", index);
     vec3 pw = toWorld(setup, at.p);
     t.segments.push_back({pw, pw + 0.4f * glm::normalize(glm::mat3(setup.model2world) * v), {0.3f, 1, 0.4f}, "v"});
     if (q.step == 6) return t;
-    if (q.step == 7 && param("dispersion", 1) >= 0.5f) {
+    if (dispersion) {
         const float lambda[3] = {0.65f, 0.55f, 0.45f};
         const char* names[3] = {"red", "green", "blue"};
         const vec3 colors[3] = {{1, 0.2f, 0.2f}, {0.2f, 1, 0.2f}, {0.3f, 0.5f, 1}};
         for (int ch = 0; ch < 3; ++ch) {
             float eta = f.f("diamondIndex", {lambda[ch]});
-            t.rows.push_back({format("%s: diamondIndex(%.2f)", names[ch], lambda[ch]), {eta}, ""});
-            tracePath(f, q, at, n, v, eta, names[ch], colors[ch], t);
+            const std::string c = std::string(names[ch]) + ": ";
+            t.rows.push_back({c + format("diamondIndex(%.2f)", lambda[ch]), {eta}, ""});
+            if (fresnel) shares(c, eta);
+            tracePath(f, *q.scene, setup, at, n, v, eta, bounces, names[ch], colors[ch], t);
         }
     } else if (q.step == 1 || q.step == 2) {
         vec3 d = f.v3("refractLecture", {v, n, 1.0f / index});
@@ -261,7 +254,7 @@ Traced traceStone(Functions& f, const InspectRequest& q) {
             drawHit(setup, *q.scene, at.p, d, h, {1, 0.6f, 0.2f}, "v'", t.segments);
         }
     } else {
-        tracePath(f, q, at, n, v, index, "", {1, 0.6f, 0.2f}, t);
+        tracePath(f, *q.scene, setup, at, n, v, index, bounces, "", {1, 0.6f, 0.2f}, t);
     }
     return t;
 }

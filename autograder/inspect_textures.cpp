@@ -47,41 +47,39 @@ std::vector<double> values4(vec4 v) {
     return {v.x, v.y, v.z, v.w};
 }
 
-// The texture as the student's sampler sees it in the probe: its level 0
-// size and, for the twin, a texel-code chain of that size on the unit the
-// probe's first sampler reads.
+// The texture as the student's sampler sees it in the probe, on the unit the
+// probe's first sampler reads: the scene's own, as the renderer uploaded it,
+// or its twin, a texel-code chain of the same size and levels, made once.
 struct Twin {
     int width = 1, height = 1, levels = 1;
     std::function<std::shared_ptr<void>(Program&)> codes, real;
 };
 
-Twin twinOf(const Scene& scene, const TextureDesc& t) {
-    Twin twin;
-    Image level0 = loadTextureImage(scene, t);
-    twin.width = level0.width, twin.height = level0.height;
-    twin.levels = usesMipmaps(t.sampler.minFilter)
-                      ? 1 + int(std::floor(std::log2(double(std::max(twin.width, twin.height)))))
-                      : 1;
-    const int w = twin.width, h = twin.height;
-    const bool mipmaps = twin.levels > 1;
-    twin.codes = [w, h, mipmaps](Program& probe) -> std::shared_ptr<void> {
-        std::vector<Image> chain = makeTexelCodeLevels(w, h);
-        if (!mipmaps) chain.resize(1);
-        Sampler s;
-        s.minFilter = mipmaps ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST;
-        s.magFilter = GL_NEAREST;
+Twin twinOf(const Texture& texture) {
+    Twin twin{texture.width(), texture.height(), texture.levels(), nullptr, nullptr};
+    auto chain = std::make_shared<std::shared_ptr<Texture>>();
+    twin.codes = [w = twin.width, h = twin.height, levels = twin.levels, chain](Program& probe) {
+        if (!*chain) {
+            std::vector<Image> codes = makeTexelCodeLevels(w, h);
+            codes.resize(std::min(codes.size(), size_t(levels)));
+            Sampler s;
+            s.minFilter = levels > 1 ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST;
+            s.magFilter = GL_NEAREST;
+            glActiveTexture(GL_TEXTURE0);
+            *chain = std::make_shared<Texture>(createTexture(codes, ImageRows::AsStored, s));
+        }
         glActiveTexture(GL_TEXTURE0);
-        auto texture = std::make_shared<Texture>(createTexture(chain, ImageRows::AsStored, s));
+        glBindTexture(GL_TEXTURE_2D, (*chain)->id());
         glBindSampler(0, 0);
         probe.setIfActive(codes::kSamplers[0], 0);
-        return texture;
+        return std::shared_ptr<void>();
     };
-    twin.real = [&scene, &t](Program& probe) -> std::shared_ptr<void> {
+    twin.real = [id = texture.id()](Program& probe) {
         glActiveTexture(GL_TEXTURE0);
-        auto texture = std::make_shared<Texture>(createTexture(loadTextureImage(scene, t), t.rows, t.sampler));
+        glBindTexture(GL_TEXTURE_2D, id);
         glBindSampler(0, 0);
         probe.setIfActive(codes::kSamplers[0], 0);
-        return texture;
+        return std::shared_ptr<void>();
     };
     return twin;
 }
@@ -126,7 +124,9 @@ Traced traceFilters(Functions& f, const InspectRequest& q) {
     if (!tex) throw Error(where(scene.path) + "the inspector follows tex1, and this scene has none");
     const vec4 steps = pixel(renderVarying(f, q, kTexCoordSteps), q);
     const vec2 uv(at), dx(steps.x, steps.y), dy(steps.z, steps.w);
-    const Twin twin = twinOf(scene, *tex);
+    const Texture* uploaded = f.renderer(q).texture(tex->name);
+    if (!uploaded) throw Error(where(scene.path) + "the inspector follows tex1 as a 2D texture");
+    const Twin twin = twinOf(*uploaded);
     const ivec2 size(twin.width, twin.height), wrap(int(tex->sampler.wrapS), int(tex->sampler.wrapT));
     const vec4 border = tex->sampler.border;
     const float bias = tex->sampler.lodBias;

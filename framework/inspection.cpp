@@ -6,22 +6,17 @@
 
 namespace texmap {
 
-namespace {
-
-std::string number(double x) {
-    if (std::isnan(x)) return "NaN";
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    return format("%.5g", x);
-}
-
-std::string numbers(const std::vector<double>& v) {
+std::string showNumbers(const std::vector<double>& v, int digits) {
+    auto number = [digits](double x) {
+        if (std::isnan(x)) return std::string("NaN");
+        if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
+        return format("%.*g", digits, x);
+    };
     if (v.size() == 1) return number(v[0]);
     std::string out = "(";
     for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number(v[i]);
     return out + ")";
 }
-
-}  // namespace
 
 std::string inspectionText(const Inspection& in) {
     std::string out = in.heading + "\n";
@@ -31,8 +26,9 @@ std::string inspectionText(const Inspection& in) {
     for (const InspectedQuantity& q : in.quantities) width = std::max(width, q.name.size());
     for (const InspectedQuantity& q : in.quantities) {
         out += "  " + q.name + std::string(width - q.name.size() + 2, ' ');
-        out += q.yours.empty() ? "-" : numbers(q.yours);
-        if (!q.solution.empty()) out += (q.differs ? "   DIFFERS, solution " : "   solution ") + numbers(q.solution);
+        out += q.yours.empty() ? "-" : showNumbers(q.yours, 5);
+        if (!q.solution.empty())
+            out += (q.differs ? "   DIFFERS, solution " : "   solution ") + showNumbers(q.solution, 5);
         if (!q.note.empty()) out += "   " + q.note;
         out += "\n";
     }

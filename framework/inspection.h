@@ -52,6 +52,8 @@ struct Inspection {
 struct InspectRequest {
     const Scene* scene = nullptr;
     int step = 1;
+    // Parameters set over the lab's defaults and the scene's [params] (the
+    // window's sliders); empty: those alone, as a headless render has them.
     std::map<std::string, float> params;
     int x = 0, y = 0;
     std::string shaders;  // the student files' folder
@@ -59,7 +61,9 @@ struct InspectRequest {
 };
 using Inspector = std::function<Inspection(const InspectRequest&)>;
 
-// The quantities and checks as lines of text, for the panel and the terminal.
+// The quantities and checks as lines of text, for the terminal and `render --inspect`.
 std::string inspectionText(const Inspection& inspection);
+// One quantity's values to `digits` significant digits, "(x, y, z)" for several.
+std::string showNumbers(const std::vector<double>& values, int digits);
 
 }  // namespace texmap

@@ -113,9 +113,9 @@ void SceneRenderer::setSampler(const std::string& name, const Sampler& sampler) 
     for (const auto& [ignored, slot] : textures_) stats_.mipChains += slot.texture.levels() > 1;
 }
 
-GLuint SceneRenderer::textureId(const std::string& name) const {
+const Texture* SceneRenderer::texture(const std::string& name) const {
     auto it = textures_.find(name);
-    return it == textures_.end() || it->second.texture.target() != GL_TEXTURE_2D ? 0 : it->second.texture.id();
+    return it == textures_.end() || it->second.texture.target() != GL_TEXTURE_2D ? nullptr : &it->second.texture;
 }
 
 Sampler SceneRenderer::sampler(const std::string& name) const {

@@ -49,8 +49,8 @@ class SceneRenderer {
     // Changes a texture's sampler (the window's menus do this).
     void setSampler(const std::string& texture, const Sampler& sampler);
     Sampler sampler(const std::string& texture) const;
-    // The GL name of a 2D texture the scene made, 0 for none (the window's room).
-    GLuint textureId(const std::string& texture) const;
+    // A 2D texture the scene made, null for none (the window's room, the inspector).
+    const Texture* texture(const std::string& name) const;
     std::map<std::string, float>& params() { return params_; }
     const RenderStats& stats() const { return stats_; }
     const Scene& scene() const { return scene_; }

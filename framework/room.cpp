@@ -61,7 +61,7 @@ void RoomOverlay::drawPictures(const Scene& scene, const SceneRenderer& renderer
     pictures_.set("world2clip", world2clip(camera, width, height));
     pictures_.set("picture", 0);
     for (const PictureDesc& p : scene.pictures) {
-        const GLuint texture = renderer.textureId(p.texture);
+        const Texture* texture = renderer.texture(p.texture);
         if (!texture) continue;
         const glm::vec3 x = p.width * p.axisX, y = p.height * p.axisY;
         const glm::vec3 corner[4] = {p.origin, p.origin + x, p.origin + y, p.origin + x + y};
@@ -75,7 +75,7 @@ void RoomOverlay::drawPictures(const Scene& scene, const SceneRenderer& renderer
         glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
         glDisableVertexAttribArray(1);
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, texture);
+        glBindTexture(GL_TEXTURE_2D, texture->id());
         glBindSampler(0, 0);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }

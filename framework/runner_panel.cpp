@@ -9,7 +9,6 @@
 #include <optional>
 #include <set>
 
-#include "framework/format.h"
 #include "framework/panel_text.h"
 #include "framework/texture.h"
 
@@ -17,15 +16,6 @@ namespace texmap {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Values for the table: four digits, as the handouts print them.
-std::string shortNumbers(const std::vector<double>& v) {
-    std::string out = v.size() > 1 ? "(" : "";
-    for (size_t i = 0; i < v.size(); ++i)
-        out += (i ? ", " : "") +
-               (std::isfinite(v[i]) ? format("%.4g", v[i]) : std::string(std::isnan(v[i]) ? "NaN" : "inf"));
-    return out + (v.size() > 1 ? ")" : "");
-}
 
 // A parameter's widget by what its value means: a switch is a checkbox, a
 // count an integer slider, anything else a slider over its range.
@@ -151,6 +141,7 @@ bool drawInspectionPanel(const Inspection& in, int width, int height, bool lectu
         const bool besides = std::any_of(in.quantities.begin(), in.quantities.end(),
                                          [](const InspectedQuantity& q) { return !q.solution.empty(); });
         // Columns share the panel's width; a long name or value wraps in its cell.
+        // Values to four digits, as the handouts print them.
         if (ImGui::BeginTable("quantities", besides ? 4 : 3,
                               ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
             ImGui::TableSetupColumn("quantity", ImGuiTableColumnFlags_WidthStretch, 3);
@@ -174,11 +165,11 @@ bool drawInspectionPanel(const Inspection& in, int width, int height, bool lectu
                 ImGui::TextWrapped("%s", q.name.c_str());
                 ImGui::TableNextColumn();
                 if (q.differs) ImGui::PushStyleColor(ImGuiCol_Text, red);
-                ImGui::TextWrapped("%s", q.yours.empty() ? "-" : shortNumbers(q.yours).c_str());
+                ImGui::TextWrapped("%s", q.yours.empty() ? "-" : showNumbers(q.yours, 4).c_str());
                 if (q.differs) ImGui::PopStyleColor();
                 if (besides) {
                     ImGui::TableNextColumn();
-                    ImGui::TextWrapped("%s", shortNumbers(q.solution).c_str());
+                    ImGui::TextWrapped("%s", showNumbers(q.solution, 4).c_str());
                 }
                 ImGui::TableNextColumn();
                 ImGui::PushStyleColor(ImGuiCol_Text, dim);

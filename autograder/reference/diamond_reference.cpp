@@ -7,6 +7,7 @@
 #include "framework/error.h"
 #include "framework/mesh.h"
 #include "framework/renderer.h"
+#include "labs/04-diamond/stone.h"
 
 namespace texmap {
 namespace {
@@ -61,7 +62,7 @@ double fresnel(double c, double ratio) {
 }
 
 // A faceted stone's planes (n, h), n outward, from the mesh's flat normals.
-std::vector<dvec4> facetsOf(const std::string& mesh) {
+std::vector<dvec4> facetsInDouble(const std::string& mesh) {
     MeshData m = makeMesh(mesh);
     std::vector<dvec4> out;
     for (size_t i = 0; i < m.indices.size(); i += 3) {
@@ -142,8 +143,8 @@ StoneCheck checkDiamondShading(const Scene& scene, const Lab& lab, ProgramCache&
     const std::vector<PictureRef>& pictures = setup.pictures;
     const std::string& mesh = scene.objects[0].mesh;
     Stone stone;
-    stone.faceted = mesh != "sphere" && mesh != "coarse-sphere";
-    if (stone.faceted) stone.facets = facetsOf(mesh);
+    stone.faceted = isFaceted(mesh);
+    if (stone.faceted) stone.facets = facetsInDouble(mesh);
     stone.bounces = step == 3 ? 0 : reference.bounces >= 0 ? reference.bounces : int(std::lround(params.at("bounces")));
     stone.pictures = &pictures;
 

@@ -42,8 +42,6 @@ Inspected inspectScene(const std::string& labId, const std::string& sceneName, i
     InspectRequest q;
     q.scene = &out.scene, q.step = step, q.x = x, q.y = y;
     q.shaders = shaderDir(lab, solution, ""), q.solution = solution;
-    for (const LabParam& p : lab.params) q.params[p.name] = p.value;
-    for (const auto& [name, value] : out.scene.params) q.params[name] = float(value.value);
     out.found = inspectPixel(lab, q);
     return out;
 }
@@ -226,7 +224,6 @@ TEST(Inspect, AtTheSeamItSaysWhichCandidateSampleSeamlessFilteredBy) {
     Scene scene = loadScene(lab.folder() + "/scenes/seam.toml");
     InspectRequest q;
     q.scene = &scene, q.step = 5, q.x = 74, q.y = 80, q.shaders = dir.path + "/02-faces";
-    for (const LabParam& p : lab.params) q.params[p.name] = p.value;
     Inspection mistake = inspectPixel(lab, q);
     const InspectedQuantity& chosen = row(mistake, "sampleSeamless's colour, off a lookup by u and by the twin");
     EXPECT_NE(chosen.note.find("u's own"), std::string::npos) << inspectionText(mistake);

@@ -11,35 +11,12 @@
 #include "framework/lab.h"
 #include "framework/mesh.h"
 #include "labs/03-mirror/pictures.h"
+#include "labs/04-diamond/stone.h"
 
 namespace texmap {
 namespace {
 
 const int kMostBounces = 8;
-
-// A faceted stone's planes dot(n, x) = h as (n, h), n outward: one per
-// facet of the mesh, read off its flat normals. A ray inside leaves through
-// the nearest plane it heads out of (our faceted meshes are convex; the
-// square is one plane, which a ray through it never heads out of).
-const std::vector<glm::vec4>& facetsOf(const std::string& mesh) {
-    static std::map<std::string, std::vector<glm::vec4>> cache;
-    auto [it, added] = cache.try_emplace(mesh);
-    if (!added) return it->second;
-    MeshData m = makeMesh(mesh);
-    for (size_t i = 0; i < m.indices.size(); i += 3) {
-        glm::vec3 n = m.normals[m.indices[i]];
-        glm::vec4 plane(n, glm::dot(n, m.positions[m.indices[i]]));
-        bool known = false;
-        for (const glm::vec4& f : it->second) known |= glm::length(f - plane) < 1e-5f;
-        if (!known) it->second.push_back(plane);
-    }
-    return it->second;
-}
-
-// The spheres are traced as the exact unit sphere; every other mesh by its facets.
-bool isFaceted(const std::string& mesh) {
-    return mesh != "sphere" && mesh != "coarse-sphere";
-}
 
 void setUniforms(Program& program, const DrawState& d) {
     glm::mat4 world2model = glm::inverse(d.object.model2world);
