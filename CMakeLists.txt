@@ -4,6 +4,11 @@ project(texmap LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The browser build (`./texmap web`, with Emscripten) is its own tree.
+if(EMSCRIPTEN)
+  add_subdirectory(web)
+  return()
+endif()
 option(TEXMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # On in the developers' presets (debug, asan): a student's newer compiler
 # may warn about something new, and that must not stop their build.
@@ -96,6 +101,10 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(labs)
 add_subdirectory(autograder)
+# The browser build's test (web/tests): natively, against the site it builds.
+if(TEXMAP_HAVE_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/tests/CMakeLists.txt)
+  add_subdirectory(web/tests)
+endif()
 
 # The application sits on top: it may include every layer, none includes it.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
@@ -111,7 +120,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
 endif()
 
 # Tests that drive the real program: the runner window, Gradescope, mutants, render.
-foreach(test runner_test delivery_test platform_test grade_test hostile_test new_lab_test inspect_test)
+foreach(test runner_test delivery_test platform_test grade_test hostile_test new_lab_test inspect_test web_test)
   if(TARGET ${test})
     target_compile_definitions(${test} PRIVATE TEXMAP_BINARY="$<TARGET_FILE:texmap>")
     add_dependencies(${test} texmap)

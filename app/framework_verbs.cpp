@@ -41,7 +41,7 @@ static int info() {
 struct RenderOptions {
     std::vector<std::string> args;  // [LAB] SCENE
     std::string out, shaders, backend = "auto";
-    bool solution = false, traceGl = false, json = false;
+    bool solution = false, traceGl = false, json = false, asWebGl = false;
     int step = -1;
     std::string inspect;  // "X,Y": the inspector at that pixel instead of (or as well as) the image
 };
@@ -72,6 +72,7 @@ static int render(const RenderOptions& o) {
     const Scene& scene = g.scene;
     const int step = g.step;
     preferQuickCompiles();  // one picture, drawn once
+    setWebGlRules(o.asWebGl);
     auto context = createHeadless(parseBackend(o.backend));
     // For the file written at the end (and any picture the scene reads), while
     // the program compiles: after the context, as the loader opens its driver too.
@@ -214,6 +215,9 @@ void addFrameworkVerbs(CLI::App& app, Verbs& verbs) {
     r->add_option("--shaders", o->shaders, "Use the student files in this folder (a submission)");
     r->add_option("--step", o->step, "Lecture step to show (default: the scene's, else the last)");
     r->add_option("--backend", o->backend, "Headless backend")->check(CLI::IsMember(backendChoices()));
+    r->add_flag("--as-webgl", o->asWebGl,
+                "Render as the browser page does: WebGL 2's rules (no border colour, no LOD bias, seamless cube "
+                "maps)");
     r->add_flag("--trace-gl", o->traceGl,
                 "Print the texture calls made for the scene (framework/lecture_calls.cpp), with their values");
     r->get_option("--solution")->excludes("--shaders");

@@ -1,13 +1,38 @@
 #include "framework/gl.h"
 
 #include <cstdio>
+#include <string>
 
 #include "framework/error.h"
 
 namespace texmap {
 
+#ifdef __EMSCRIPTEN__
+// WebGL 2 says "OpenGL ES 3.0", and glad's GL loader would then load GL 3.0's
+// calls only, leaving out samplers (3.3) that ES 3.0 has under the same
+// names. It is shown 3.3 while it loads; what WebGL lacks comes back null.
+static GetProcAddress webGetProc = nullptr;
+static PFNGLGETSTRINGPROC webGetString = nullptr;
+static const GLubyte* GLAPIENTRY versionForLoader(GLenum name) {
+    return name == GL_VERSION ? reinterpret_cast<const GLubyte*>("3.3 (WebGL 2)") : webGetString(name);
+}
+static GLADapiproc loadForWeb(const char* name) {
+    if (std::string(name) == "glGetString") {
+        webGetString = reinterpret_cast<PFNGLGETSTRINGPROC>(webGetProc(name));
+        return reinterpret_cast<GLADapiproc>(versionForLoader);
+    }
+    return webGetProc(name);
+}
+#endif
+
 void loadGl(GetProcAddress getProc, const char* backend) {
+#ifdef __EMSCRIPTEN__
+    webGetProc = getProc;
+    int version = gladLoadGL(loadForWeb);
+    glad_glGetString = webGetString;
+#else
     int version = gladLoadGL(getProc);
+#endif
     if (version == 0) throw Error(std::string(backend) + ": could not load OpenGL entry points");
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major * 10 + minor < 33)
@@ -16,6 +41,16 @@ void loadGl(GetProcAddress getProc, const char* backend) {
 #ifndef NDEBUG
     installGlDebugOutput();
 #endif
+}
+
+static bool webGl = kWebGl;
+
+bool webGlRules() {
+    return webGl;
+}
+
+void setWebGlRules(bool on) {
+    webGl = kWebGl || on;
 }
 
 const char* glErrorName(GLenum error) {

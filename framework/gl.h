@@ -10,6 +10,21 @@
 
 namespace texmap {
 
+// The browser build (web/) runs on WebGL 2, which is OpenGL ES 3.0: every GL
+// 3.3 call the labs make, less the few that webGlRules() stands for.
+#ifdef __EMSCRIPTEN__
+constexpr bool kWebGl = true;
+#else
+constexpr bool kWebGl = false;
+#endif
+// What WebGL 2 lacks of GL 3.3 among the calls the labs make: no border
+// colour, no LOD bias, and cube maps always seamless. What is left out is
+// said where it would have been, in the panel and the GL calls list. On in
+// the browser build; natively the web test turns it on, to render as a
+// page does and so tell those differences from bugs.
+bool webGlRules();
+void setWebGlRules(bool on);  // natively only: the browser build cannot turn them off
+
 using GetProcAddress = GLADapiproc (*)(const char* name);
 
 // Loads glad through `getProc` for the current context; throws Error when the

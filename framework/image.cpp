@@ -113,6 +113,12 @@ struct Loader {
     }
 } loader;
 
+#ifdef TEXMAP_IMAGE_MODULE_LINKED
+// The browser build links its module (stb's) into the program: nothing to open.
+void openModule() {
+    loader.module = texmapImageModule();
+}
+#else
 // The folder of the running program (the module sits beside it).
 std::string programFolder() {
 #ifdef __APPLE__
@@ -150,6 +156,7 @@ void openModule() {
     }
     loader.error = "cannot open the image module, which reads and writes image files through OpenImageIO:" + tried;
 }
+#endif
 
 // For reading or writing `file`, which an error names.
 const ImageModule& imageModule(const std::string& file) {
@@ -166,8 +173,12 @@ const ImageModule& imageModule(const std::string& file) {
 void startLoadingImageFiles() {
     std::lock_guard<std::mutex> lock(loader.mutex);
     if (loader.module || loader.thread || !loader.error.empty()) return;
+#ifdef TEXMAP_IMAGE_MODULE_LINKED
+    openModule();  // nothing to wait for, and the browser build has no threads
+#else
     loader.owner = getpid();
     loader.thread = new std::thread(openModule);
+#endif
 }
 
 void finishLoadingImageFiles() {

@@ -84,18 +84,25 @@ void setFilters(GLenum minFilter, GLenum magFilter) {
 void setWraps(GLenum wrapS, GLenum wrapT, const glm::vec4& border) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrapS));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrapT));
-    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &border[0]);
+    if (!webGlRules()) glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, &border[0]);
     if (recording) {
         note("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, %s)", glEnumName(wrapS));
         note("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, %s)", glEnumName(wrapT));
-        note("glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, {%g, %g, %g, %g})", border.r, border.g, border.b,
-             border.a);
+        if (webGlRules())
+            note("(no GL_TEXTURE_BORDER_COLOR: WebGL 2 has no border colour)");
+        else
+            note("glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, {%g, %g, %g, %g})", border.r, border.g,
+                 border.b, border.a);
     }
 }
 
 // Beyond 1.1: added to the level of detail before a mip level is chosen
 // (positive: blurrier, negative: sharper and more aliased).
 void setLodBias(float bias) {
+    if (webGlRules()) {
+        if (recording && bias != 0) note("(no GL_TEXTURE_LOD_BIAS %g: WebGL 2 has no LOD bias)", bias);
+        return;
+    }
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, bias);
     if (recording) note("glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, %g)", bias);
 }

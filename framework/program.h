@@ -126,6 +126,9 @@ class ReloadingPrograms {
     explicit ReloadingPrograms(ProgramFiles files) : files_(std::move(files)) {}
     // True when a file changed since the last call (and on the first).
     bool poll();
+    // Read the files again at the next build, whatever their times say (the
+    // browser's file system keeps whole seconds).
+    void invalidate() { generation_++; }
     // The program for these defines: built now if a file changed since it
     // was built, or it never was; null only when no build has succeeded.
     Program* program(const std::string& defines);

@@ -48,8 +48,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const Lab& lab) : scene_(scene)
     for (const PictureDesc& p : scene.pictures) useTexture(p.texture);
     for (const LabParam& p : lab.params) params_[p.name] = p.value;
     for (const auto& [name, param] : scene.params) {
-        auto known =
-            std::find_if(lab.params.begin(), lab.params.end(), [&](const LabParam& p) { return p.name == name; });
+        auto known = std::find_if(lab.params.begin(), lab.params.end(),
+                                  [&name = name](const LabParam& p) { return p.name == name; });
         std::string where_ = where(scene.path, param.pos.line, param.pos.column);
         if (known == lab.params.end()) {
             std::string names;

@@ -6,6 +6,9 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +59,8 @@ std::vector<std::string> sceneFiles(const Lab& lab) {
     std::sort(files.begin(), files.end());
     return files;
 }
+
+bool reloadAsked = false;  // reloadStudentFiles: the page and the window share one thread
 
 // Frames to draw after anything changes: ImGui settles over two or three.
 constexpr int kSettleFrames = 3;
@@ -362,6 +367,7 @@ struct Runner {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         saveImage(readPixels(width, height), base + "-window.png");
         std::printf("screenshot: %s.png (and -window.png)\n", base.c_str());
+        if (options.saved) options.saved(base + ".png"), options.saved(base + "-window.png");
     }
 
     // The program this step and scene need (compiled the first time, or
@@ -504,6 +510,7 @@ struct Runner {
     // changed what the window shows.
     bool changed(int width, int height) {
         bool any = program->poll();
+        if (reloadAsked) reloadAsked = false, program->invalidate(), any = true;
         if (reference && reference->poll()) any = true;
         if (width != lastWidth || height != lastHeight) lastWidth = width, lastHeight = height, any = true;
         // Only where a layer added a measure: the key is a string built each turn.
@@ -512,38 +519,47 @@ struct Runner {
     }
 
     void reportCompile(int buildsBefore) {
-        if (program->builds() != buildsBefore) std::printf("%s: compiled step %d\n", lab.id.c_str(), step);
-        if (program->error() == lastError) return;
+        const bool built = program->builds() != buildsBefore, errorChanged = program->error() != lastError;
+        if (built) std::printf("%s: compiled step %d\n", lab.id.c_str(), step);
+        if ((built || errorChanged) && options.compiled) options.compiled(program->error());
+        if (!errorChanged) return;
         lastError = program->error();
         if (!lastError.empty()) std::fprintf(stderr, "%s", lastError.c_str());
         redraw();
     }
 
+    // One turn of the loop; false once the window is to close. Natively the
+    // loop below calls it; in the browser, the page at each display refresh.
+    bool frame() {
+        // Natively it wakes for input at once, and four times a second to look
+        // for saved files; the browser delivers input between frames.
+        if (!kWebGl) window.waitEvents(framesToDraw > 0 ? 0.0 : 0.25);
+        auto start = std::chrono::steady_clock::now();
+        int width, height;
+        window.framebufferSize(width, height);
+        if (changed(width, height)) redraw();
+        if (framesToDraw <= 0 && screenshotIn == 0) return !window.shouldClose();  // nothing changed: draw nothing
+        framesToDraw--;
+        updateGolden();
+        if (recordSetup) recordSetup = false, recordSceneSetup();
+        const Inspection& asked = inspector.found();
+        if (inspector.stale(inspectKey(asked.x, asked.y))) inspect(asked.x, asked.y);
+        const Comparison c = comparison();
+        int builds = program->builds();
+        renderImages(c, width, height);
+        reportCompile(builds);
+        presentImage(c, width, height);
+        drawUi(c, width, height);
+        // After the panel is drawn and before the swap: the window shot shows what is on screen.
+        if (screenshotIn > 0 && --screenshotIn == 0) screenshot(width, height);
+        window.swapBuffers();
+        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        frameMs = frameMs * 0.9 + ms * 0.1;
+        return !window.shouldClose();
+    }
+
     int loop() {
-        while (!window.shouldClose()) {
-            // Wakes for input at once, and four times a second to look for saved files.
-            window.waitEvents(framesToDraw > 0 ? 0.0 : 0.25);
-            auto start = std::chrono::steady_clock::now();
-            int width, height;
-            window.framebufferSize(width, height);
-            if (changed(width, height)) redraw();
-            if (framesToDraw <= 0 && screenshotIn == 0) continue;  // nothing changed: draw nothing
-            framesToDraw--;
-            updateGolden();
-            if (recordSetup) recordSetup = false, recordSceneSetup();
-            const Inspection& asked = inspector.found();
-            if (inspector.stale(inspectKey(asked.x, asked.y))) inspect(asked.x, asked.y);
-            const Comparison c = comparison();
-            int builds = program->builds();
-            renderImages(c, width, height);
-            reportCompile(builds);
-            presentImage(c, width, height);
-            drawUi(c, width, height);
-            // After the panel is drawn and before the swap: the window shot shows what is on screen.
-            if (screenshotIn > 0 && --screenshotIn == 0) screenshot(width, height);
-            window.swapBuffers();
-            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            frameMs = frameMs * 0.9 + ms * 0.1;
+        while (frame()) {
         }
         return 0;
     }
@@ -551,19 +567,28 @@ struct Runner {
 
 }  // namespace
 
+void reloadStudentFiles() {
+    reloadAsked = true;
+}
+
 int runLab(const RunOptions& options) {
     const Lab& lab = findLab(options.lab);
     RunOptions o = options;
     if (o.screenshotDir.empty()) o.screenshotDir = projectRoot() + "/screenshots";  // git-ignored
     fs::create_directories(o.screenshotDir);
     // The window is made before ImGui, and ImGui is shut down before it goes.
-    Runner runner(o, lab);
+    auto runner = std::make_unique<Runner>(o, lab);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the student's folder
-    ImGui_ImplGlfw_InitForOpenGL(runner.window.handle(), true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    int status = runner.loop();
+    ImGui_ImplGlfw_InitForOpenGL(runner->window.handle(), true);
+    ImGui_ImplOpenGL3_Init(kWebGl ? "#version 300 es" : "#version 330 core");
+#ifdef __EMSCRIPTEN__
+    // The page calls a frame at each display refresh; the runner and ImGui
+    // live as long as the page. This does not return.
+    emscripten_set_main_loop_arg([](void* r) { static_cast<Runner*>(r)->frame(); }, runner.release(), 0, true);
+#endif
+    int status = runner->loop();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -33,8 +33,15 @@ struct RunOptions {
     // The lecture's quantities at a pixel (right click), where the layer
     // that knows the function tests has them for this lab; empty: none.
     Inspector inspector;
+    // Where the window is in a page (web/): told of each file the S key
+    // wrote, and of each compile of the student's files ("" when it built).
+    std::function<void(const std::string& path)> saved;
+    std::function<void(const std::string& error)> compiled;
 };
 
 int runLab(const RunOptions& options);
+// The page (web/) wrote a student file: the window reads the files again at
+// its next frame, as it does natively when a file's time changes.
+void reloadStudentFiles();
 
 }  // namespace texmap

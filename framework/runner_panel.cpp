@@ -43,7 +43,7 @@ void drawParam(const LabParam& p, float& value) {
 std::optional<Sampler> drawSamplerMenu(const std::string& name, const Sampler& current) {
     if (!ImGui::TreeNode(name.c_str())) return std::nullopt;
     Sampler s = current;
-    auto combo = [](const char* label, GLenum& value, std::initializer_list<GLenum> choices, auto nameOf) {
+    auto combo = [](const char* label, GLenum& value, const std::vector<GLenum>& choices, auto nameOf) {
         if (!ImGui::BeginCombo(label, nameOf(value))) return;
         for (GLenum c : choices)
             if (ImGui::Selectable(nameOf(c), c == value)) value = c;
@@ -54,11 +54,15 @@ std::optional<Sampler> drawSamplerMenu(const std::string& name, const Sampler& c
            GL_LINEAR_MIPMAP_LINEAR},
           filterName);
     combo("mag filter", s.magFilter, {GL_NEAREST, GL_LINEAR}, filterName);
-    std::initializer_list<GLenum> wraps = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+    std::vector<GLenum> wraps = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE};
+    if (!webGlRules()) wraps.push_back(GL_CLAMP_TO_BORDER);
     combo("wrap s", s.wrapS, wraps, wrapName);
     combo("wrap t", s.wrapT, wraps, wrapName);
     ImGui::SliderFloat("anisotropy", &s.anisotropy, 1, std::max(1.0f, maxAnisotropy()));
-    ImGui::SliderFloat("LOD bias", &s.lodBias, -4, 4);
+    if (webGlRules())
+        ImGui::TextDisabled("WebGL 2 has no GL_CLAMP_TO_BORDER\nand no LOD bias: run natively for them");
+    else
+        ImGui::SliderFloat("LOD bias", &s.lodBias, -4, 4);
     ImGui::TreePop();
     if (std::memcmp(&s, &current, sizeof s) == 0) return std::nullopt;
     return s;

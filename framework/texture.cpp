@@ -103,7 +103,12 @@ Texture createCubeMap(const std::vector<Image>& faces, const Sampler& sampler) {
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GLint(sampler.magFilter));
     // GL 3.3's default, said out loud: each face filtered on its own, as the
     // hung pictures are, whatever a driver or an earlier caller chose.
-    glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    if (!kWebGl) {  // WebGL's are always seamless, and have no switch
+        if (webGlRules())
+            glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        else
+            glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    }
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GLint(sampler.wrapS));
     TEXMAP_GL_CHECK();
@@ -116,8 +121,10 @@ SamplerObject::SamplerObject(const Sampler& s) {
     glSamplerParameteri(id_, GL_TEXTURE_MAG_FILTER, GLint(s.magFilter));
     glSamplerParameteri(id_, GL_TEXTURE_WRAP_S, GLint(s.wrapS));
     glSamplerParameteri(id_, GL_TEXTURE_WRAP_T, GLint(s.wrapT));
-    glSamplerParameterfv(id_, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
-    glSamplerParameterf(id_, GL_TEXTURE_LOD_BIAS, s.lodBias);
+    if (!webGlRules()) {  // neither is in WebGL 2 (gl.h)
+        glSamplerParameterfv(id_, GL_TEXTURE_BORDER_COLOR, &s.border[0]);
+        glSamplerParameterf(id_, GL_TEXTURE_LOD_BIAS, s.lodBias);
+    }
     TEXMAP_GL_CHECK();
 }
 

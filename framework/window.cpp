@@ -31,6 +31,13 @@ void giveBackGlfw() {
 
 void hintGl33Core() {
     glfwDefaultWindowHints();
+#ifdef __EMSCRIPTEN__
+    // The browser's GLFW gives a WebGL 2 canvas for an OpenGL ES 3 context.
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+    return;
+#endif
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -43,7 +50,9 @@ void hintGl33Core() {
 Window::Window(const WindowOptions& o) {
     takeGlfw();
     hintGl33Core();
+#ifdef GLFW_SCALE_TO_MONITOR  // GLFW 3.3; the browser's GLFW is older and scales by the page
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+#endif
     window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
     if (!window_) {
         giveBackGlfw();

@@ -1,0 +1,46 @@
+// What the web test (web/tests/web_test.cpp) asks of the page, with
+// ?test=render or ?test=compile-error; inert otherwise. The test's server
+// (web/site.py serve --test) answers /test/: it hands over the solutions,
+// which a page never has of its own, and takes the results.
+"use strict";
+
+async function testReport(name, body) {
+  await fetch("/test/result?name=" + encodeURIComponent(name), { method: "POST", body });
+}
+
+// The solutions, into the page's file system, before the program starts.
+async function testSetUp() {
+  if (test !== "render") return;
+  const list = await (await fetch("/test/solutions.json")).json();
+  for (const path of list) {
+    const text = await (await fetch("/test/" + path)).text();
+    Module.FS.mkdirTree(root + path.split("/").slice(0, -1).join("/"));
+    Module.FS.writeFile(root + path, text);
+  }
+}
+
+// Every image render-steps wrote, then its list, then "done".
+async function testRendered(code) {
+  const list = JSON.parse(Module.FS.readFile("/out/steps.json", { encoding: "utf8" }));
+  for (const s of list)
+    if (s.image) await testReport(s.image, Module.FS.readFile("/out/" + s.image));
+  await testReport("steps.json", JSON.stringify(list));
+  await testReport("done", JSON.stringify({ ok: code === 0, started_ms: window.texmapStarted }));
+}
+
+// First the lab's own files compile; then a line that is not GLSL goes into
+// the first file at line 7, and what the page shows for it is reported.
+let testBroken = false;
+function testCompiled(error) {
+  if (!testBroken) {
+    testBroken = true;
+    const path = page.files[0], lines = readFile(path).split("\n");
+    lines.splice(6, 0, "this line is not GLSL;");
+    editor.text = lines.join("\n");
+    saveCurrent();
+    return;
+  }
+  const marked = [...document.querySelectorAll("#highlight .err-line .ln")].map((n) => Number(n.textContent));
+  const shown = [...document.querySelectorAll("#problems .problem")].map((n) => n.textContent);
+  testReport("done", JSON.stringify({ ok: true, file: page.files[0], error, marked, shown }));
+}
