@@ -10,6 +10,16 @@ if(NOT EXISTS ${TEXMAP_IMGUI_SOURCE}/imgui.cpp)
   message(FATAL_ERROR "web: TEXMAP_IMGUI_SOURCE=${TEXMAP_IMGUI_SOURCE} has no imgui.cpp (./texmap web unpacks it)")
 endif()
 
+# Through ccache as the native build is (a copy of the tree, the student-copy
+# test's, then finds these objects).
+find_program(TEXMAP_CCACHE_PROGRAM ccache)
+if(TEXMAP_CCACHE_PROGRAM)
+  set(launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+      ${TEXMAP_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
+endif()
+
 set(headers ${CMAKE_CURRENT_BINARY_DIR}/include)
 foreach(lib glm toml++ nlohmann stb CLI)
   if(NOT EXISTS /usr/include/${lib})
