@@ -126,6 +126,7 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
     // references are the answers in C++: their visible cases go instead.
     const std::set<std::string> leaveOut = {".git", "build", "solutions", "autograder/mistakes", "autograder/variants",
                                             "autograder/tests", "autograder/reference", "autograder/cases",
+                                            "web/tests",   // hands the page the solutions
                                             "docs/bench",  // benchmarks of the solutions, for the benchmark page
                                             "bench",  // error against run time: the solutions, lab 1's sampling in C++
                                             "out",
@@ -171,8 +172,9 @@ static ExportSummary exportInto(const fs::path& root, const fs::path& out) {
         }
         // Where GitHub (Classroom) looks for it; the instructor's copy keeps it
         // where it runs nothing.
-        if (relative == "autograder/classroom/texmap-grade.yml") {
-            fs::path workflow = out / ".github/workflows/texmap-grade.yml";
+        if (relative == "autograder/classroom/texmap-grade.yml" ||
+            relative == "autograder/classroom/texmap-pages.yml") {
+            fs::path workflow = out / ".github/workflows" / rel.filename();
             fs::create_directories(workflow.parent_path());
             fs::copy_file(it->path(), workflow);
             summary.files++;

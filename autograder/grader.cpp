@@ -1,5 +1,6 @@
 #include "autograder/grader.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/resource.h>
 #ifdef __linux__
@@ -68,7 +69,8 @@ class WorkerPipe {
     // kernel stopped it for its processor time (SIGXCPU): a timeout.
     std::string stop(bool* outOfTime = nullptr) {
         if (outOfTime) *outOfTime = false;
-        if (pid_ <= 0) return "";
+        if (pid_ == 0) close(fd_);  // a worker run in this process (startWorker): nothing to wait for
+        if (pid_ <= 0) return pid_ = -1, "";
         int status = 0;
         // A worker that just wrote its last line may still be exiting: give it a moment.
         pid_t done = 0;
@@ -114,6 +116,19 @@ TestResult blank(const Lab& lab, const TestSpec& s, Verdict v, const std::string
 // its one other thread, opening OpenImageIO, is done.
 std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t next,
                                         size_t to, const GradeOptions& options) {
+#ifdef __EMSCRIPTEN__
+    // A page forks nothing: the worker runs here, to its end, into a file the
+    // pipe then reads. No time limit holds (a loop that never ends hangs the
+    // page's tab, not a grader), and the student runs only their own files.
+    const std::string events = std::filesystem::temp_directory_path().string() + "/texmap-worker.jsonl";
+    int out = open(events.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (out < 0) throw Error("cannot write " + events + " for the tests");
+    runWorkerHere(lab, plan, shaderDir, next, to, out, options);
+    close(out);
+    int in = open(events.c_str(), O_RDONLY);
+    if (in < 0) throw Error("cannot read " + events + " back");
+    return std::make_unique<WorkerPipe>(0, in);
+#else
     int fds[2];
     if (pipe(fds) != 0) throw Error("cannot create a pipe for the grading worker");
     std::fflush(stdout), std::fflush(stderr);
@@ -128,6 +143,7 @@ std::unique_ptr<WorkerPipe> startWorker(const Lab& lab, const TestPlan& plan, co
     }
     close(fds[1]);
     return std::make_unique<WorkerPipe>(pid, fds[0]);
+#endif
 }
 
 // A run of a lab's tests in one worker at a time: the whole lab, or, when
@@ -431,6 +447,11 @@ GradeResult gradeSubmission(const std::string& dir, const GradeOptions& options)
                 std::remove_if(plan.tests.begin(), plan.tests.end(), [&](const TestSpec& t) { return !touched(t); }),
                 plan.tests.end());
         }
+    if (!options.kind.empty())
+        for (TestPlan& plan : plans)
+            plan.tests.erase(std::remove_if(plan.tests.begin(), plan.tests.end(),
+                                            [&](const TestSpec& t) { return t.kind != options.kind; }),
+                             plan.tests.end());
     std::vector<const Lab*> labs;
     std::vector<const TestPlan*> chosen;
     for (const TestPlan& plan : plans) {

@@ -112,6 +112,9 @@ struct GradeOptions {
     // Only the tests that check or use one of these tasks (empty: every
     // test): a change to one function is graded on what it can affect.
     std::vector<std::string> tasks;
+    // Only tests of this kind, "image" or "function" (empty: both): the page
+    // runs the function tests, and compares its own scenes with the goldens.
+    std::string kind;
     // Which failed tests are compared with the known mistakes' recorded
     // outputs: all (a report names every known mistake it shows), or, for
     // image tests, only until one names a mistake (`texmap mutants` checks
@@ -169,5 +172,10 @@ GradeResult gradeFromJson(const nlohmann::json& j);
 // JSON line per event to `fd`. Never returns.
 [[noreturn]] void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, size_t to,
                             int fd, const GradeOptions& options);
+// The same in this process, on the GL context current here, returning the
+// status runWorker exits with: where no process can be forked (the page,
+// which has one context and no fork) and the tests are the student's own.
+int runWorkerHere(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, size_t to, int fd,
+                  const GradeOptions& options);
 
 }  // namespace texmap

@@ -69,7 +69,8 @@ class Worker {
     Worker(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, int fd, const GradeOptions& options)
         : lab_(lab), plan_(plan), shaderDir_(shaderDir), fd_(fd), options_(options) {}
 
-    [[noreturn]] void run(size_t from, size_t to) {
+    // Returns the worker's exit status (what runWorker exits with).
+    int run(size_t from, size_t to) {
         // Setting up (the context, the first compile) gets the processor
         // time setupSeconds allows, whatever else the machine runs; each
         // test then gets its own (below).
@@ -82,7 +83,7 @@ class Worker {
             context_ = createHeadless(parseBackend(options_.backend));
         } catch (const Error& e) {
             send(fd_, {{"crash", std::string("no OpenGL context: ") + e.what()}});
-            _exit(2);
+            return 2;
         }
         nlohmann::json stubs = nlohmann::json::object();
         try {
@@ -99,7 +100,7 @@ class Worker {
             compileFirstProgram(from, to);
         } catch (const Error& e) {
             send(fd_, {{"compile_error", printable(explainCompileError(e.what()))}});
-            _exit(0);
+            return 0;
         }
         if (options_.matchMistakes != GradeOptions::Matching::None) loadSignatures();
         send(fd_, {{"ready", context_->info().renderer + " (" + context_->info().backend + ")"}});
@@ -134,7 +135,7 @@ class Worker {
             r.summary = printable(r.summary);  // a driver's log may quote a student's bytes (#error caf\xe9)
             send(fd_, {{"result", toJson(r)}, {"cpu", processorSeconds() - cpu0}});
         }
-        _exit(0);
+        return 0;
     }
 
   private:
@@ -505,14 +506,22 @@ void runWorker(const Lab& lab, const TestPlan& plan, const std::string& shaderDi
     rlimit limit{rlim_t(options.memoryLimitMiB * 1024 * 1024), rlim_t(options.memoryLimitMiB * 1024 * 1024)};
     setrlimit(RLIMIT_AS, &limit);
 #endif
-    Program::setWarnings(false);  // a stub leaves uniforms unused; that is no news to a student
     // Whatever happens, the worker ends here: returning would run the
     // parent's code (and its clean-up) in this process.
+    _exit(runWorkerHere(lab, plan, shaderDir, from, to, fd, options));
+}
+
+int runWorkerHere(const Lab& lab, const TestPlan& plan, const std::string& shaderDir, size_t from, size_t to, int fd,
+                  const GradeOptions& options) {
+    const bool warnings = Program::warningsOn();
+    Program::setWarnings(false);  // a stub leaves uniforms unused; that is no news to a student
+    int status = 4;
     try {
-        Worker(lab, plan, shaderDir, fd, options).run(from, std::min(to, plan.tests.size()));
+        status = Worker(lab, plan, shaderDir, fd, options).run(from, std::min(to, plan.tests.size()));
     } catch (...) {
     }
-    _exit(4);
+    Program::setWarnings(warnings);
+    return status;
 }
 
 }  // namespace texmap

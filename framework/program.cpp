@@ -17,6 +17,10 @@ void Program::setWarnings(bool on) {
     warnings = on;
 }
 
+bool Program::warningsOn() {
+    return warnings;
+}
+
 // Large enough for any shader a student writes; small enough that
 // kLinesPerFile times the number of files stays far inside an int.
 constexpr size_t kLinesPerFile = 100000;

@@ -69,6 +69,7 @@ class Program {
     void set(const char* name, const glm::mat4& m);
 
     static void setWarnings(bool on);  // off in the grader, where stubs leave uniforms unused
+    static bool warningsOn();
 
   private:
     friend Program compileProgram(const std::vector<ShaderFile>&, const std::vector<ShaderFile>&, const std::string&);

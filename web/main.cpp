@@ -4,6 +4,8 @@
 //   render-steps OUT [--solution]                 each lab's scene for each step, as
 //                                                 PNGs in OUT with OUT/steps.json
 //                                                 (the web test compares them natively)
+//   test LAB [--json FILE]                        the lab's visible function tests on
+//                                                 the files in labs/, as `texmap grade`
 //
 // The tree is at /texmap in the page's file system (page/site.py packs it):
 // the labs, their scenes and assets, the goldens and cases a student copy
@@ -15,12 +17,18 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "autograder/course.h"
+#include "autograder/grader.h"
+#include "autograder/result_formats.h"
 #include "framework/context.h"
 #include "framework/error.h"
+#include "framework/files.h"
+#include "framework/format.h"
 #include "framework/image.h"
 #include "framework/lab.h"
 #include "framework/program.h"
@@ -117,7 +125,43 @@ int renderSteps(const std::string& out, bool solution) {
     return 0;
 }
 
+// The lab's visible function tests on the student's files in labs/, with
+// the local grade's groups, verdicts and hints: the text for the page, and
+// the results as JSON into `json` where given. The image tests stay native
+// (`texmap grade`): the page compares its scenes with the goldens itself.
+std::string testFunctions(const std::string& lab, const std::string& json) {
+    texmap::GradeOptions options;
+    options.labs = {lab};
+    options.kind = "function";
+    options.backend = "window";  // the page's own context (context.h)
+    options.budgetSeconds = 0;
+    options.hintLevel = texmap::hintLevelFor(texmap::loadCourse(texmap::projectRoot()), "", std::time(nullptr));
+    texmap::GradeResult r = texmap::gradeSubmission(texmap::projectRoot() + "/labs", options);
+    if (!json.empty()) texmap::writeFileAtomic(json, texmap::formatResult(r, "json"));
+    long more = 0;
+    for (const texmap::TestResult& t : r.tests) more += t.metrics.value("cases_not_here", 0L);
+    std::string text = texmap::formatText(r, false);
+    // As the student copy's README says of its local grade: what runs here is not all.
+    text +=
+        "\nThe course's grader runs more: " +
+        (more > 0 ? texmap::format("%ld more cases of these tests (here: the visible ones), ", more) : std::string()) +
+        "the image tests (here: C compares each step with its golden image) and any hidden tests. A full "
+        "score here is a good sign, not a promise.\n";
+    return text;
+}
+
 }  // namespace
+
+// The page's Tests button: the text it shows, or why none could be made.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* texmap_test(const char* lab, const char* json) {
+    static std::string text;
+    try {
+        text = testFunctions(lab, json);
+    } catch (const std::exception& e) {
+        text = std::string("the tests could not run: ") + e.what() + "\n";
+    }
+    return text.c_str();
+}
 
 // The page sizes the canvas to the space it has (in CSS pixels).
 extern "C" EMSCRIPTEN_KEEPALIVE void texmap_resize(int width, int height) {
@@ -145,6 +189,10 @@ int main(int argc, char** argv) {
     CLI::App* rs = app.add_subcommand("render-steps", "Render each lab's scene for each step");
     rs->add_option("out", out)->required();
     rs->add_flag("--solution", solution);
+    std::string json;
+    CLI::App* t = app.add_subcommand("test", "Run a lab's visible function tests on labs/");
+    t->add_option("lab", o.lab)->required();
+    t->add_option("--json", json, "Also write the results as JSON here");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -152,6 +200,11 @@ int main(int argc, char** argv) {
     }
     try {
         if (r->parsed()) return run(o);
+        if (t->parsed()) {
+            auto context = texmap::createHeadless(texmap::Backend::Window);
+            std::fputs(testFunctions(o.lab, json).c_str(), stdout);
+            return 0;
+        }
         return renderSteps(out, solution);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -4,10 +4,13 @@
   site.py pack REPO PROGRAM_DIR OUT   the page, the program and the lab files into OUT
   site.py serve DIR [--port N]        serves DIR on 127.0.0.1 and prints the address
         [--test RESULTS --solutions REPO]   and /test/ for the web test (instructor side)
+        [--submissions DIR]                 and the submissions its function tests run on
 
 The files packed are what a student copy ships and the page reads: each
-lab's folder (its GLSL, scenes and assets) and the visible golden images.
-Never solutions/, and no hidden golden.
+lab's folder (its GLSL, scenes and assets), the visible golden images, the
+public plans and the visible function-test cases. REPO is a student copy:
+the driver packs the instructor's repository from the copy it exports, so
+that no solution, hidden test or hidden golden can reach the site.
 """
 import argparse
 import http.server
@@ -29,15 +32,26 @@ def lab_folders(repo):
                   and os.path.isdir(os.path.join(labs, d)))
 
 
+def copy_into(repo, rel, into):
+    os.makedirs(os.path.dirname(os.path.join(into, rel)), exist_ok=True)
+    shutil.copyfile(os.path.join(repo, rel), os.path.join(into, rel))
+
+
 def stage(repo, into):
+    # What the page's tests read, as a student copy has it: the course's
+    # settings, the public plans and the recorded visible cases.
+    grader = os.path.join(repo, "autograder")
+    for rel in ["autograder/course.toml"] + [
+            os.path.join("autograder", folder, name) for folder in ("plans", "cases")
+            if os.path.isdir(os.path.join(grader, folder))
+            for name in sorted(os.listdir(os.path.join(grader, folder))) if name.endswith((".toml", ".json"))]:
+        copy_into(repo, rel, into)
     for lab in lab_folders(repo):
         src = os.path.join(repo, "labs", lab)
         for folder, _, files in os.walk(src):
             for name in files:
                 if name.endswith(LAB_FILES):
-                    rel = os.path.relpath(os.path.join(folder, name), repo)
-                    os.makedirs(os.path.dirname(os.path.join(into, rel)), exist_ok=True)
-                    shutil.copyfile(os.path.join(repo, rel), os.path.join(into, rel))
+                    copy_into(repo, os.path.relpath(os.path.join(folder, name), repo), into)
         golden = os.path.join(repo, "autograder", "golden", lab)
         manifest_path = os.path.join(golden, "manifest.json")
         if not os.path.isfile(manifest_path):
@@ -79,10 +93,10 @@ def pack(repo, program_dir, out):
     finally:
         shutil.rmtree(work, ignore_errors=True)
     total = sum(os.path.getsize(os.path.join(out, n)) for n in os.listdir(out))
-    print(f"web: the site is in {os.path.relpath(out, repo)} ({total / 1e6:.1f} MB)")
+    print(f"web: the site is in {os.path.relpath(out)} ({total / 1e6:.1f} MB)")
 
 
-def serve(directory, port, results=None, solutions=None):
+def serve(directory, port, results=None, solutions=None, submissions=None):
     class Handler(http.server.SimpleHTTPRequestHandler):
         extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map, ".wasm": "application/wasm",
                           ".js": "text/javascript", ".data": "application/octet-stream"}
@@ -112,6 +126,15 @@ def serve(directory, port, results=None, solutions=None):
                 for folder, _, files in os.walk(os.path.join(solutions, "solutions")):
                     listed += [os.path.relpath(os.path.join(folder, n), solutions) for n in files]
                 return self.send_text(200, json.dumps(sorted(listed)))
+            if results and submissions and (path == "/test/submissions.json" or path.startswith("/test/submissions/")):
+                rel = os.path.normpath(path[len("/test/submissions"):].lstrip("/") or "submissions.json")
+                if path == "/test/submissions.json":
+                    rel = "submissions.json"
+                target = os.path.join(submissions, rel)
+                if not rel.startswith("..") and os.path.isfile(target):
+                    with open(target) as f:
+                        return self.send_text(200, f.read(), "text/plain")
+                return self.send_text(404, "{}")
             if results and path.startswith("/test/solutions/"):
                 rel = os.path.normpath(path[len("/test/"):])
                 if rel.startswith("solutions/") and os.path.isfile(os.path.join(solutions, rel)):
@@ -154,13 +177,15 @@ def main():
     s.add_argument("--port", type=int, default=8080)
     s.add_argument("--test")
     s.add_argument("--solutions")
+    s.add_argument("--submissions", help="a folder with submissions.json and the files it lists")
     a = parser.parse_args()
     if a.verb == "pack":
         pack(os.path.abspath(a.repo), a.program_dir, os.path.abspath(a.out))
     else:
         if not os.path.isfile(os.path.join(a.dir, "index.html")):
             sys.exit(f"web: {a.dir}/index.html not found: build the site first (./texmap web)")
-        serve(a.dir, a.port, a.test, a.solutions and os.path.abspath(a.solutions))
+        serve(a.dir, a.port, a.test, a.solutions and os.path.abspath(a.solutions),
+              a.submissions and os.path.abspath(a.submissions))
 
 
 if __name__ == "__main__":

@@ -68,6 +68,14 @@ TEST(Classroom, TheWorkflowFollowsTheWorkflowSyntaxAndTheExportPlacesIt) {
     std::string out = dir.path + "/class";
     exportStudent(out);
     EXPECT_EQ(test::readFile(out + "/.github/workflows/texmap-grade.yml"), good);
+    // The Pages workflow (the labs in a browser) beside it, held to the same lint.
+    const std::string pages = kRoot + "/autograder/classroom/texmap-pages.yml";
+    EXPECT_EQ(test::run(lint + pages), 0);
+    EXPECT_EQ(test::readFile(out + "/.github/workflows/texmap-pages.yml"), test::readFile(pages));
+    std::string wrongArtifact = test::readFile(pages);
+    wrongArtifact.replace(wrongArtifact.find("run: ./texmap web"), 17, "run: npm run build");
+    EXPECT_EQ(test::run(lint + dir.file("pages.yml", wrongArtifact) + " > /dev/null"), 1)
+        << "the lint accepts a Pages build the copy does not document";
 }
 
 TEST(Export, HoldsNoSolutionNoMistakeNoHiddenTestAndStillGrades) {

@@ -27,7 +27,7 @@ STEP = {"id", "if", "name", "uses", "run", "shell", "with", "env", "continue-on-
 USES = re.compile(r"^([A-Za-z0-9_.-]+/[A-Za-z0-9_./-]+@[A-Za-z0-9_.-]+|\./.+|docker://.+)$")
 JOB_ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 # What the student copy's README documents: the workflow runs nothing else.
-COMMANDS = re.compile(r"^\./texmap (grade|render|compare)( |$)")
+COMMANDS = re.compile(r"^\./texmap (grade|render|compare|web)( |$)")
 REPOSITORY_COMMANDS = re.compile(r"^bash \.ci/run$")
 
 

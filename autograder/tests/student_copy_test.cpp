@@ -84,7 +84,7 @@ std::vector<std::vector<std::string>> blocks(const std::string& code) {
 }
 
 bool isCode(const fs::path& p) {
-    static const std::set<std::string> ext = {".cpp", ".h", ".glsl", ".frag", ".vert", ".sh", ".py"};
+    static const std::set<std::string> ext = {".cpp", ".h", ".glsl", ".frag", ".vert", ".sh", ".py", ".js", ".html"};
     return ext.count(p.extension().string()) > 0;
 }
 
@@ -119,6 +119,7 @@ TEST(StudentCopy, HoldsNoAnswerInAnyFormNorAHiddenTestsExpectedImage) {
     auto secret = answers();
     ASSERT_GT(secret.size(), 15u) << "the answers were not found: the check would check nothing";
     EXPECT_FALSE(fs::exists(out + "/autograder/reference"));
+    EXPECT_FALSE(fs::exists(out + "/web/tests")) << "the web test hands the page the solutions";
     EXPECT_TRUE(fs::is_regular_file(out + "/autograder/cases/01-filters.json"));
     int files = 0;
     for (const auto& e : fs::recursive_directory_iterator(out)) {
@@ -230,12 +231,19 @@ TEST(StudentCopy, BuildsFromScratchGradesAndRunsEveryCommandItsDocumentsShow) {
         if (std::regex_search(md, m, std::regex("Save this as `q.toml`:\\s*```toml\\n([^`]*)```")))
             std::ofstream(out + "/q.toml") << m[1];
     }
+    // The browser build, from nothing as the first grade was: it needs no
+    // solution (the site is packed from this copy) and holds none.
+    ASSERT_EQ(test::run(env + "./texmap web > web-build.log 2>&1"), 0) << test::readFile(out + "/web-build.log");
+    EXPECT_TRUE(fs::is_regular_file(out + "/build/web/texmap-web.wasm"));
     std::set<std::string> seen;
     int ran = 0;
-    for (const std::string& c : commands) {
+    for (std::string c : commands) {
         if (!seen.insert(c).second) continue;
         ran++;
-        bool window = c.rfind("./texmap run", 0) == 0 || c.rfind("./texmap demo", 0) == 0;
+        // A server runs until it is stopped, as a window does; on a port the system picks here.
+        if (c == "./texmap web --serve") c += " --port 0";
+        bool window = c.rfind("./texmap run", 0) == 0 || c.rfind("./texmap demo", 0) == 0 ||
+                      c.rfind("./texmap web --serve", 0) == 0;
         // A window runs until it is closed: alive after 5 s and no error is a pass.
         std::string line = env + (window ? "timeout 5 " : "") + c + " > cmd.log 2>&1";
         int status = test::run(line);

@@ -103,6 +103,7 @@ function showCompile(error) {
   }
   editor.markErrors(page.errors.filter((e) => e.path === page.current).map((e) => e.line));
   if (test === "compile-error") testCompiled(error);
+  if (test === "functions") testFunctions();
 }
 
 function download(name, blob) {
@@ -181,6 +182,25 @@ $("source").addEventListener("blur", saveCurrent);
 $("canvas").addEventListener("contextmenu", (e) => e.preventDefault());  // right click inspects
 $("canvas").addEventListener("mousedown", () => $("canvas").focus());
 $("download").onclick = downloadFiles;
+
+// The lab's visible function tests on the files as they are now. The
+// program runs them between two frames, on the page's own context, which
+// holds the page for the seconds they take: the status says so first.
+function runTests(lab, done) {
+  saveCurrent();
+  status("Running " + lab + "'s function tests…");
+  $("run-tests").disabled = true;
+  setTimeout(() => {
+    const text = Module.ccall("texmap_test", "string", ["string", "string"], [lab, "/tests.json"]);
+    $("run-tests").disabled = false;
+    status(`${page.lab.id}: ${page.lab.title}`);
+    $("tests-text").textContent = text;
+    if (!$("tests").open) $("tests").showModal();
+    if (done) done(text);
+  }, 20);
+}
+$("run-tests").onclick = () => runTests(page.lab.id);
+$("tests-close").onclick = () => { $("tests").close(); $("canvas").focus(); };
 $("revert").onclick = () => {
   if (!page.current || page.originals[page.current] == null) return;
   editor.text = page.originals[page.current];

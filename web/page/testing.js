@@ -1,5 +1,5 @@
 // What the web test (web/tests/web_test.cpp) asks of the page, with
-// ?test=render or ?test=compile-error; inert otherwise. The test's server
+// ?test=render, ?test=compile-error or ?test=functions; inert otherwise. The test's server
 // (web/site.py serve --test) answers /test/: it hands over the solutions,
 // which a page never has of its own, and takes the results.
 "use strict";
@@ -8,8 +8,17 @@ async function testReport(name, body) {
   await fetch("/test/result?name=" + encodeURIComponent(name), { method: "POST", body });
 }
 
-// The solutions, into the page's file system, before the program starts.
+let testSubmissions = null;
+
+// The solutions, into the page's file system, before the program starts;
+// or the submissions the function tests are to run on, fetched.
 async function testSetUp() {
+  if (test === "functions") {
+    testSubmissions = await (await fetch("/test/submissions.json")).json();
+    for (const sub of testSubmissions)
+      for (const f of sub.files) f.text = await (await fetch("/test/submissions/" + sub.name + "/" + f.path)).text();
+    return;
+  }
   if (test !== "render") return;
   const list = await (await fetch("/test/solutions.json")).json();
   for (const path of list) {
@@ -26,6 +35,24 @@ async function testRendered(code) {
     if (s.image) await testReport(s.image, Module.FS.readFile("/out/" + s.image));
   await testReport("steps.json", JSON.stringify(list));
   await testReport("done", JSON.stringify({ ok: code === 0, started_ms: window.texmapStarted }));
+}
+
+// Once the lab runs: each submission's files written over labs/, and its
+// labs' tests run as the Run tests button runs them; each result is reported.
+let testRunning = false;
+async function testFunctions() {
+  if (testRunning) return;
+  testRunning = true;
+  for (const sub of testSubmissions) {
+    for (const f of sub.files) Module.FS.writeFile(root + f.path, f.text);
+    open(page.current);  // the editor shows the files written, as a student's would
+    for (const lab of sub.labs) {
+      const text = await new Promise((resolve) => runTests(lab, resolve));
+      await testReport(sub.name + "/" + lab + ".json", Module.FS.readFile("/tests.json", { encoding: "utf8" }));
+      await testReport(sub.name + "/" + lab + ".txt", text);
+    }
+  }
+  await testReport("done", JSON.stringify({ ok: true }));
 }
 
 // First the lab's own files compile; then a line that is not GLSL goes into

@@ -15,6 +15,9 @@
 #include <glm/trigonometric.hpp>
 #include "autograder/compare.h"
 #include "autograder/graded.h"
+#include "autograder/grader.h"
+#include "autograder/mistakes.h"
+#include "autograder/plan.h"
 #include "autograder/tests/grader_test_util.h"
 #include "framework/camera.h"
 #include "framework/format.h"
@@ -41,13 +44,15 @@ struct Server {
     test::TempDir dir;
     std::string url, results = dir.path + "/results";
     int pid = 0;
-    Server() {
+    explicit Server(const std::string& submissions = "") {
         fs::create_directories(results);
         const std::string said = dir.path + "/address";
+        const std::string more = submissions.empty() ? "" : " --submissions " + submissions;
         test::run(
-            format("python3 %s/web/site.py serve %s/build/web --port 0 --test %s --solutions %s > %s 2>&1 & "
+            format("python3 %s/web/site.py serve %s/build/web --port 0 --test %s --solutions %s%s > %s 2>&1 & "
                    "echo $! > %s/pid",
-                   kRoot.c_str(), kRoot.c_str(), results.c_str(), kRoot.c_str(), said.c_str(), dir.path.c_str()));
+                   kRoot.c_str(), kRoot.c_str(), results.c_str(), kRoot.c_str(), more.c_str(), said.c_str(),
+                   dir.path.c_str()));
         pid = std::stoi(test::readFile(dir.path + "/pid"));
         for (int i = 0; i < 100 && url.empty(); ++i) {
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -265,6 +270,161 @@ TEST(Web, ABrokenStudentFileShowsItsCompileErrorAtItsLineInTheEditor) {
     EXPECT_EQ(done["marked"], nlohmann::json::array({7})) << "the editor marks line 7, where the broken line is";
     ASSERT_FALSE(done["shown"].empty());
     EXPECT_EQ(std::string(done["shown"][0]).rfind("01-filters/filters.glsl:7: ", 0), 0u) << done["shown"][0];
+}
+
+// What the site holds is what a student copy holds: each file packed (its
+// list is in texmap-data.js, its bytes in texmap.data) is a lab file equal
+// to labs/, a visible golden, a public plan without any hidden test, the
+// recorded visible cases, or the course's settings. Never a solution.
+TEST(Web, TheSiteHoldsOnlyWhatAStudentCopyHolds) {
+    buildSite();
+    const std::string list = test::readFile(kRoot + "/build/web/texmap-data.js");
+    const std::string data = test::readFile(kRoot + "/build/web/texmap.data");
+    std::set<std::string> hidden;
+    for (const TestPlan& plan : loadPlans(kRoot))
+        for (const TestSpec& t : plan.tests)
+            if (!t.isPublic()) hidden.insert(plan.lab + " " + t.id());
+    ASSERT_FALSE(hidden.empty()) << "no hidden test: this check would check nothing";
+    test::TempDir dir;
+    int files = 0, labFiles = 0, goldens = 0;
+    const std::string key = "{\"filename\": \"/texmap/";
+    for (size_t at = list.find(key); at != std::string::npos; at = list.find(key, at + 1)) {
+        // {"filename": "/texmap/PATH", "start": N, "end": M}
+        const size_t from = at + key.size(), quote = list.find('"', from);
+        const std::string path = list.substr(from, quote - from);
+        const size_t start = std::stoul(list.substr(list.find("\"start\": ", quote) + 9));
+        const size_t end = std::stoul(list.substr(list.find("\"end\": ", quote) + 7));
+        const std::string bytes = data.substr(start, end - start);
+        files++;
+        EXPECT_EQ(path.find("solution"), std::string::npos) << path;
+        if (path.rfind("labs/", 0) == 0) {
+            EXPECT_EQ(bytes, test::readFile(kRoot + "/" + path)) << path << " is not the lab's own file";
+            labFiles++;
+        } else if (path.rfind("autograder/golden/", 0) == 0) {
+            const fs::path p(path);
+            if (p.filename() == "manifest.json") continue;
+            const nlohmann::json manifest =
+                nlohmann::json::parse(test::readFile(kRoot + "/" + p.parent_path().string() + "/manifest.json"));
+            const nlohmann::json& image = manifest["images"][p.filename().string()];
+            EXPECT_EQ(image.value("visibility", ""), "visible") << path << " is not a visible golden";
+            EXPECT_EQ(bytes, test::readFile(kRoot + "/" + path)) << path;
+            goldens++;
+        } else if (path.rfind("autograder/plans/", 0) == 0) {
+            const TestPlan plan = loadPlan(dir.file(fs::path(path).filename().string(), bytes));
+            EXPECT_FALSE(plan.tests.empty()) << path;
+            for (const TestSpec& t : plan.tests)
+                EXPECT_FALSE(hidden.count(plan.lab + " " + t.id()) || !t.isPublic()) << path << " holds " << t.id();
+        } else {
+            EXPECT_TRUE(path == "autograder/course.toml" || path.rfind("autograder/cases/", 0) == 0) << path;
+        }
+    }
+    EXPECT_GT(files, 50);
+    EXPECT_GT(labFiles, 20);
+    EXPECT_GT(goldens, 10);
+}
+
+// A submission for the page's function tests: every lab's files from
+// solutions/, with `mistake` (if any) applied to its lab, under dir/name/labs.
+nlohmann::json writeSubmission(const std::string& dir, const std::string& name, const std::vector<std::string>& labs,
+                               const Lab* lab = nullptr, const SolutionChange* mistake = nullptr) {
+    const fs::path labsDir = fs::path(dir) / name / "labs";
+    fs::create_directories(labsDir);
+    fs::copy(kRoot + "/solutions", labsDir, fs::copy_options::recursive);
+    if (mistake) writeMistake(*lab, *mistake, shaderDir(*lab, true, ""), (labsDir / lab->id).string());
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& e : fs::recursive_directory_iterator(labsDir))
+        if (e.is_regular_file()) files.push_back({{"path", fs::relative(e.path(), fs::path(dir) / name).string()}});
+    return {{"name", name}, {"labs", labs}, {"files", files}};
+}
+
+// The page's Run tests button, on the solution and on two known mistakes of
+// each lab: each visible function test's verdict is the native grade's.
+// The page has only the visible cases, as a student copy; natively every
+// case runs, so a verdict that differs is a mistake the visible cases miss.
+TEST(Web, TheFunctionTestsInThePageGiveTheNativeVerdicts) {
+    buildSite();
+    test::TempDir subs;
+    nlohmann::json list = nlohmann::json::array();
+    std::vector<std::string> every;
+    for (const Lab& lab : allLabs()) every.push_back(lab.id);
+    list.push_back(writeSubmission(subs.path, "solution", every));
+    std::vector<TestPlan> plans = loadPlans(kRoot);
+    for (const TestPlan& plan : plans) {
+        const Lab& lab = findLab(plan.lab);
+        std::set<std::string> tested;
+        for (const TestSpec& t : plan.tests)
+            if (t.kind == "function" && t.isPublic()) tested.insert(t.task);
+        int taken = 0;
+        for (const SolutionChange& m : loadMistakes(lab))
+            if (taken < 2 && tested.count(m.task))
+                list.push_back(writeSubmission(subs.path, lab.id + ".m-" + m.name, {lab.id}, &lab, &m)), ++taken;
+        EXPECT_EQ(taken, 2) << lab.id << " has two known mistakes that a visible function test checks";
+    }
+    std::ofstream(subs.path + "/submissions.json") << list.dump();
+    Server server(subs.path);
+    ASSERT_FALSE(server.url.empty());
+    nlohmann::json done = server.load("test=functions&lab=01-filters");
+    ASSERT_TRUE(done.value("ok", false)) << done.dump();
+    std::string report;
+    for (const nlohmann::json& sub : list)
+        for (const nlohmann::json& labName : sub["labs"]) {
+            const std::string name = sub["name"], lab = labName;
+            const std::string pageText = test::readFile(server.results + "/" + name + "/" + lab + ".txt");
+            const std::string pageJson = test::readFile(server.results + "/" + name + "/" + lab + ".json");
+            ASSERT_FALSE(pageJson.empty()) << name << " " << lab << ": the page wrote no results: " << pageText;
+            GradeResult page = gradeFromJson(nlohmann::json::parse(pageJson));
+            // Natively as in a student copy, which has no solutions/ to
+            // isolate a function test with (isolate.h: a wrong function
+            // fails the tests of the functions that call it there too) and
+            // no known mistakes' signatures to name one by.
+            GradeOptions options;
+            options.labs = {lab}, options.kind = "function", options.isolateFunctions = false;
+            options.matchMistakes = GradeOptions::Matching::None;
+            GradeResult native = gradeSubmission(subs.path + "/" + name + "/labs", options);
+            // Per test: its verdict, its failing groups, and the level-1 hints
+            // the plan gives (of a group, of the test, of a test it depends
+            // on). The hints that quote outputs, and the known mistakes'
+            // (whose signatures stay with the instructor), may differ.
+            std::map<std::string, std::string> pageVerdicts, nativeVerdicts;
+            std::map<std::string, std::set<std::string>> pageSaid, nativeSaid;
+            auto said = [](const TestResult& t) {
+                std::set<std::string> out;
+                for (const FailingGroup& g : t.groups) out.insert("group " + g.name);
+                for (const Hint& h : t.hints)
+                    if (h.level == 1 && (h.kind == "group" || h.kind == "test" || h.kind == "depends"))
+                        out.insert(h.kind + ": " + h.text);
+                return out;
+            };
+            for (const TestResult& t : page.tests)
+                pageVerdicts[t.id] = verdictName(t.verdict), pageSaid[t.id] = said(t);
+            for (const TestResult& t : native.tests)
+                if (t.visibility == "visible")
+                    nativeVerdicts[t.id] = verdictName(t.verdict), nativeSaid[t.id] = said(t);
+            EXPECT_EQ(pageVerdicts, nativeVerdicts) << name << " " << lab << ", the page said:\n" << pageText;
+            EXPECT_EQ(pageSaid, nativeSaid) << name << " " << lab << ": the groups and hints differ";
+            EXPECT_FALSE(pageVerdicts.empty()) << name << " " << lab;
+            long failed = 0;
+            for (const auto& [id, v] : pageVerdicts) failed += v != "pass";
+            if (name == "solution")
+                EXPECT_EQ(failed, 0) << lab << ":\n" << pageText;
+            else
+                EXPECT_GT(failed, 0) << name << ": a known mistake passes in the page:\n" << pageText;
+            // As the local grade in a student copy: each test says that the
+            // course's grader runs more cases, and the page says it once for all.
+            std::map<std::string, long> pageCases, nativeCases;
+            for (const TestResult& t : page.tests) {
+                const long more = t.metrics.value("cases_not_here", 0L);
+                pageCases[t.id] = t.metrics.value("cases", 0L) + more;
+                EXPECT_EQ(t.summary.find("the course's grader also runs") != std::string::npos, more > 0) << t.summary;
+            }
+            for (const TestResult& t : native.tests)
+                if (t.visibility == "visible") nativeCases[t.id] = t.metrics.value("cases", 0L);
+            EXPECT_EQ(pageCases, nativeCases) << "the page's cases and those it says it has not are the native grade's";
+            EXPECT_NE(pageText.find("The course's grader runs more"), std::string::npos) << pageText;
+            report +=
+                format("  %-40s %-12s %zu tests, %ld failed\n", name.c_str(), lab.c_str(), pageVerdicts.size(), failed);
+        }
+    std::printf("the page's function tests, against the native grade:\n%s", report.c_str());
 }
 
 }  // namespace
