@@ -285,22 +285,12 @@ static int benchFrames(int frames, int warmup) {
                     (i == 0 ? firstInspect : inspectMs.emplace_back()) = since(t0) * 1000;
                 }
             Framebuffer target(1280, 720, scene.format, scene.depth);
-            auto measure = [&](bool overlays) {
-                std::vector<double> ms;
-                for (int i = 0; i < warmup + frames; ++i) {
-                    auto t0 = Clock::now();
-                    target.bind();
-                    renderer.draw(programs, step, scene.camera, 1280, 720);
-                    if (overlays) {
-                        room.drawPictures(scene, renderer, scene.camera, 1280, 720);
-                        room.drawSegments(inspected.segments, scene.camera, 1280, 720);
-                    }
-                    glFinish();
-                    if (i >= warmup) ms.push_back(since(t0) * 1000);
-                }
-                return median(ms);
-            };
-            double m = measure(false), withOverlays = measure(true);
+            const double m = medianFrameMs(renderer, programs, step, scene.camera, target, frames, warmup);
+            const double withOverlays =
+                medianFrameMs(renderer, programs, step, scene.camera, target, frames, warmup, [&] {
+                    room.drawPictures(scene, renderer, scene.camera, 1280, 720);
+                    room.drawSegments(inspected.segments, scene.camera, 1280, 720);
+                });
             std::printf("%-11s %4d  %-20s %9.2f %7.1f %14.2f %17s%s\n", lab.id.c_str(), step, name.c_str(), m, 1000 / m,
                         withOverlays,
                         inspectMs.empty() ? "-" : format("%.0f / %.0f", firstInspect, median(inspectMs)).c_str(),

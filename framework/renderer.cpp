@@ -1,12 +1,14 @@
 #include "framework/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "framework/error.h"
 #include "framework/framebuffer.h"
 #include "framework/lecture_calls.h"
 #include "framework/procedural.h"
+#include "framework/stats.h"
 
 namespace texmap {
 
@@ -171,6 +173,27 @@ void SceneRenderer::draw(Program& program, int step, const Camera& camera, int w
     for (GLuint unit = 0; unit < 8; ++unit) glBindSampler(unit, 0);
     glActiveTexture(GL_TEXTURE0);
     TEXMAP_GL_CHECK();
+}
+
+double medianFrameMs(SceneRenderer& renderer, ProgramCache& programs, int step, const Camera& camera,
+                     Framebuffer& target, int frames, int warmup, const std::function<void()>& also) {
+    std::vector<double> ms;
+    for (int i = 0; i < warmup + frames; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        target.bind();
+        renderer.draw(programs, step, camera, target.width(), target.height());
+        if (also) also();
+        glFinish();
+        if (kWebGl) {
+            // A browser's glFinish returns before the GPU process has drawn:
+            // reading a pixel back waits for it.
+            GLubyte pixel[4];
+            glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+        }
+        if (i >= warmup)
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return median(ms);
 }
 
 Image renderScene(const Scene& scene, const Lab& lab, ProgramCache& programs, int step, RenderStats* stats) {

@@ -13,11 +13,13 @@
 // The step is no uniform: each step is its own program (lab.h, definesFor),
 // and defines(step) says which one this scene needs now.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "framework/camera.h"
+#include "framework/framebuffer.h"
 #include "framework/lab.h"
 #include "framework/mesh.h"
 #include "framework/scene.h"
@@ -77,6 +79,12 @@ Image loadTextureImage(const Scene& scene, const TextureDesc& texture);
 // What SceneRenderer::defines(step) gives for this scene before anything
 // changes it, without loading an image or making a GL object.
 std::string sceneDefines(const Scene& scene, const Lab& lab, int step);
+
+// The benchmarks' frame time: the median over `frames` frames (after
+// `warmup`) of one draw of `step` into `target`, then `also` (the window's
+// extras), then glFinish, in milliseconds.
+double medianFrameMs(SceneRenderer& renderer, ProgramCache& programs, int step, const Camera& camera,
+                     Framebuffer& target, int frames, int warmup, const std::function<void()>& also = {});
 
 // The image a scene renders to, headlessly, top row first: RGBA8, or RGBA32F
 // when the scene asks for a float target. Needs a current context.

@@ -6,6 +6,8 @@
 //                                                 (the web test compares them natively)
 //   test LAB [--json FILE]                        the lab's visible function tests on
 //                                                 the files in labs/, as `texmap grade`
+//   bench-frames OUT [--frames N] [--warmup N]    `texmap bench-frames` in the page, on
+//                                                 the solutions: OUT is JSON (web/tests/bench.py)
 //
 // The tree is at /texmap in the page's file system (page/site.py packs it):
 // the labs, their scenes and assets, the goldens and cases a student copy
@@ -29,6 +31,7 @@
 #include "framework/error.h"
 #include "framework/files.h"
 #include "framework/format.h"
+#include "framework/framebuffer.h"
 #include "framework/image.h"
 #include "framework/lab.h"
 #include "framework/program.h"
@@ -125,6 +128,38 @@ int renderSteps(const std::string& out, bool solution) {
     return 0;
 }
 
+// Each step's frame time at 1280x720, as `texmap bench-frames` measures it
+// natively, on the solutions the benchmark put in the page.
+int benchFrames(const std::string& out, int frames, int warmup) {
+    auto context = texmap::createHeadless(texmap::Backend::Window);
+    nlohmann::json steps = nlohmann::json::array();
+    for (const Lab& lab : texmap::allLabs()) {
+        texmap::ProgramCache programs(lab.programFiles(texmap::shaderDir(lab, true, "")));
+        for (int step = 1; step <= lab.lastStep(); ++step) {
+            const std::string name = texmap::sceneShowingStep(lab, step);
+            texmap::Scene scene = texmap::loadScene(lab.scenePath(name));
+            scene.width = 1280, scene.height = 720;
+            texmap::SceneRenderer renderer(scene, lab);
+            texmap::Framebuffer target(1280, 720, scene.format, scene.depth);
+            const double ms = texmap::medianFrameMs(renderer, programs, step, scene.camera, target, frames, warmup);
+            steps.push_back({{"lab", lab.id}, {"step", step}, {"scene", name}, {"ms", ms}});
+        }
+    }
+    // The browser's GL_RENDERER is "WebKit WebGL" whatever draws; the debug extension names it.
+    char unmasked[256] = "";
+    EM_ASM(
+        {
+            const ext = GLctx.getExtension("WEBGL_debug_renderer_info");
+            if (ext) stringToUTF8(GLctx.getParameter(ext.UNMASKED_RENDERER_WEBGL), $0, $1);
+        },
+        unmasked, sizeof unmasked);
+    const std::string renderer = *unmasked ? unmasked : context->info().renderer;
+    std::ofstream(out)
+        << nlohmann::json{{"renderer", renderer}, {"frames", frames}, {"warmup", warmup}, {"steps", steps}}.dump(1)
+        << "\n";
+    return 0;
+}
+
 // The lab's visible function tests on the student's files in labs/, with
 // the local grade's groups, verdicts and hints: the text for the page, and
 // the results as JSON into `json` where given. The image tests stay native
@@ -189,6 +224,11 @@ int main(int argc, char** argv) {
     CLI::App* rs = app.add_subcommand("render-steps", "Render each lab's scene for each step");
     rs->add_option("out", out)->required();
     rs->add_flag("--solution", solution);
+    int frames = 30, warmup = 5;
+    CLI::App* bf = app.add_subcommand("bench-frames", "Each step's frame time at 1280x720, on the solutions");
+    bf->add_option("out", out)->required();
+    bf->add_option("--frames", frames)->check(CLI::Range(1, 10000));
+    bf->add_option("--warmup", warmup)->check(CLI::Range(0, 1000));
     std::string json;
     CLI::App* t = app.add_subcommand("test", "Run a lab's visible function tests on labs/");
     t->add_option("lab", o.lab)->required();
@@ -200,6 +240,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (r->parsed()) return run(o);
+        if (bf->parsed()) return benchFrames(out, frames, warmup);
         if (t->parsed()) {
             auto context = texmap::createHeadless(texmap::Backend::Window);
             std::fputs(testFunctions(o.lab, json).c_str(), stdout);

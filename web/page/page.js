@@ -73,6 +73,8 @@ function showTabs() {
 // "…/labs/01-filters/filters.glsl:12: error: …" lines, as the program maps
 // the compiler's log to the student's files.
 function showCompile(error) {
+  // The first frame the student sees follows the first compile: load to first frame, for the benchmark.
+  if (!window.texmapFirstFrame) requestAnimationFrame(() => { window.texmapFirstFrame ??= performance.now(); });
   const problems = $("problems");
   page.errors = [];
   if (!error) {
@@ -165,6 +167,9 @@ function resizeCanvas() {
 
 // Keys typed in the page's own controls stay there: the program's GLFW
 // listens on the whole window, before anything else, and would take C or S.
+// Tab is the browser's everywhere but in the editor (Esc, then Tab, leaves
+// it): GLFW would hand it to the panel's widgets and trap the focus there.
+const forProgram = (e) => (e.target === $("canvas") || e.target === document.body) && e.key !== "Tab";
 window.addEventListener("keydown", (e) => {
   const inEditor = e.target === $("source");
   if ((e.ctrlKey || e.metaKey) && e.key === "s") {
@@ -172,11 +177,11 @@ window.addEventListener("keydown", (e) => {
     saveCurrent();
   }
   if (inEditor && editor.handleKey(e)) return e.stopImmediatePropagation();
-  if (e.target !== $("canvas") && e.target !== document.body) e.stopImmediatePropagation();
+  if (!forProgram(e)) e.stopImmediatePropagation();
 }, true);
 for (const type of ["keyup", "keypress"])
   window.addEventListener(type, (e) => {
-    if (e.target !== $("canvas") && e.target !== document.body) e.stopImmediatePropagation();
+    if (!forProgram(e)) e.stopImmediatePropagation();
   }, true);
 $("source").addEventListener("blur", saveCurrent);
 $("canvas").addEventListener("contextmenu", (e) => e.preventDefault());  // right click inspects
@@ -200,7 +205,9 @@ function runTests(lab, done) {
   }, 20);
 }
 $("run-tests").onclick = () => runTests(page.lab.id);
-$("tests-close").onclick = () => { $("tests").close(); $("canvas").focus(); };
+// Closed by its button or by Esc, the results give the focus back to Run tests.
+$("tests-close").onclick = () => $("tests").close();
+$("tests").addEventListener("close", () => $("run-tests").focus());
 $("revert").onclick = () => {
   if (!page.current || page.originals[page.current] == null) return;
   editor.text = page.originals[page.current];
@@ -224,6 +231,7 @@ new ResizeObserver(resizeCanvas).observe($("canvas"));
 
 function programArguments() {
   if (test === "render") return ["render-steps", "/out", "--solution"];
+  if (test === "bench") return ["bench-frames", "/frames.json", "--frames", params.get("frames") || "30"];
   const args = ["run", params.get("lab") || "01-filters"];
   if (params.get("step")) args.push("--step", params.get("step"));
   if (params.get("scene")) args.push("--scene", params.get("scene"));
@@ -258,6 +266,7 @@ var Module = {
     const started = performance.now();
     const code = Module.callMain(programArguments());
     if (test === "render") testRendered(code);
+    if (test === "bench") testBenched(code);
     window.texmapStarted = performance.now() - started;
     requestAnimationFrame(() => { resizeCanvas(); $("canvas").focus(); });
   },

@@ -1,5 +1,6 @@
 // What the web test (web/tests/web_test.cpp) asks of the page, with
-// ?test=render, ?test=compile-error or ?test=functions; inert otherwise. The test's server
+// ?test=render, ?test=compile-error, ?test=functions, or ?test=bench (the
+// benchmark, web/tests/bench.py); inert otherwise. The test's server
 // (web/site.py serve --test) answers /test/: it hands over the solutions,
 // which a page never has of its own, and takes the results.
 "use strict";
@@ -19,7 +20,7 @@ async function testSetUp() {
       for (const f of sub.files) f.text = await (await fetch("/test/submissions/" + sub.name + "/" + f.path)).text();
     return;
   }
-  if (test !== "render") return;
+  if (test !== "render" && test !== "bench") return;
   const list = await (await fetch("/test/solutions.json")).json();
   for (const path of list) {
     const text = await (await fetch("/test/" + path)).text();
@@ -53,6 +54,12 @@ async function testFunctions() {
     }
   }
   await testReport("done", JSON.stringify({ ok: true }));
+}
+
+// The frame times bench-frames wrote, then "done".
+async function testBenched(code) {
+  if (code === 0) await testReport("frames.json", Module.FS.readFile("/frames.json", { encoding: "utf8" }));
+  await testReport("done", JSON.stringify({ ok: code === 0 }));
 }
 
 // First the lab's own files compile; then a line that is not GLSL goes into

@@ -272,6 +272,34 @@ TEST(Web, ABrokenStudentFileShowsItsCompileErrorAtItsLineInTheEditor) {
     EXPECT_EQ(std::string(done["shown"][0]).rfind("01-filters/filters.glsl:7: ", 0), 0u) << done["shown"][0];
 }
 
+// A student at the keyboard alone (web/tests/cdp.py sends real key events
+// to chromium): Tab reaches every control in order and leaves the editor by
+// Esc, Tab; Right on the canvas steps the lecture; typing and Ctrl+S in the
+// editor saves and compiles; Enter on Run tests shows the results, which
+// take the focus, and Esc closes them and gives it back.
+TEST(Web, ThePageWorksFromTheKeyboard) {
+    buildSite();
+    Server server;
+    ASSERT_FALSE(server.url.empty());
+    test::TempDir out;
+    ASSERT_EQ(test::run("timeout 300 python3 " + kRoot + "/web/tests/cdp.py keyboard " + server.url + " " + out.path +
+                        " > " + out.path + "/cdp.log 2>&1"),
+              0)
+        << test::readFile(out.path + "/cdp.log");
+    const nlohmann::json k = nlohmann::json::parse(test::readFile(out.path + "/keyboard.json"));
+    ASSERT_TRUE(k["loaded"].get<bool>()) << k.dump(1);
+    EXPECT_EQ(k["tab_order"], nlohmann::json::parse(R"(["lab", "run-tests", "toggle-code", "open-folder", "download",
+        "canvas", "button:01-filters/filters.g", "source", "revert"])"));
+    EXPECT_FALSE(k["step_keys"].empty()) << "Right on the canvas compiled no new step";
+    EXPECT_TRUE(k["saved"].get<bool>());
+    EXPECT_TRUE(k["compiled"].get<bool>());
+    EXPECT_TRUE(k["tests_open"].get<bool>());
+    EXPECT_NE(std::string(k["tests_text"]).find("function:wrapIndex"), std::string::npos) << k["tests_text"];
+    EXPECT_EQ(k["focus_in_dialog"], "tests-close");
+    EXPECT_TRUE(k["tests_closed"].get<bool>());
+    EXPECT_EQ(k["focus_after_close"], "run-tests");
+}
+
 // What the site holds is what a student copy holds: each file packed (its
 // list is in texmap-data.js, its bytes in texmap.data) is a lab file equal
 // to labs/, a visible golden, a public plan without any hidden test, the
