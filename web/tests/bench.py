@@ -8,6 +8,7 @@ solutions, which the test server hands it). Prints medians; tests nothing.
     that compresses sends)
   - load to first frame over localhost: a fresh profile each time (nothing
     cached), from navigation to the first frame after the first compile
+  - Run tests for each lab, from the click to the results (on the stubs)
   - frame time per lecture step at 1280x720 in the page (bench-frames in the
     program, glFinish in each frame), beside the native `texmap bench-frames`
     on the same scenes; each column says its renderer
@@ -69,6 +70,21 @@ def first_frames(url, loads):
     return times
 
 
+def run_tests(url, runs):
+    """Run tests for each lab, on the stubs (what a student first sees): ms, from the click to the results."""
+    page = cdp.Page()
+    times = {}
+    try:
+        cdp.loaded(page, url + "index.html?lab=01-filters")
+        for lab in ("01-filters", "02-faces", "03-mirror", "04-diamond"):
+            times[lab] = [page.js("(async () => { const t0 = performance.now(); "
+                                  f"await new Promise((done) => runTests('{lab}', done)); "
+                                  "return performance.now() - t0; })()") for _ in range(runs)]
+    finally:
+        page.close()
+    return times
+
+
 def page_frames(server, frames):
     page = cdp.Page()
     try:
@@ -114,6 +130,8 @@ def main():
         if loads:
             print(f"load to first frame, localhost, nothing cached: median {statistics.median(loads):.0f} ms "
                   f"of {len(loads)} ({', '.join(f'{t:.0f}' for t in loads)})")
+        for lab, ms in run_tests(server.url, 3).items():
+            print(f"Run tests, {lab} (stubs): median {statistics.median(ms):.0f} ms of {len(ms)}")
         web = page_frames(server, args.frames)
     finally:
         server.close()
