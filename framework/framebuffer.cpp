@@ -39,7 +39,8 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, bool depth)
         release();
         char hex[16];
         std::snprintf(hex, sizeof hex, "0x%04x", status);
-        throw Error(std::string("framebuffer incomplete (status ") + hex + ")");
+        throw Error(std::string("framebuffer incomplete (status ") + hex + ")" +
+                    (kWebGl && f ? ": WebGL 2 draws into float images only with EXT_color_buffer_float" : ""));
     }
     glViewport(0, 0, width, height);
     TEXMAP_GL_CHECK();

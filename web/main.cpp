@@ -165,6 +165,12 @@ int benchFrames(const std::string& out, int frames, int warmup) {
 // the results as JSON into `json` where given. The image tests stay native
 // (`texmap grade`): the page compares its scenes with the goldens itself.
 std::string testFunctions(const std::string& lab, const std::string& json) {
+    // The probes draw their results into float images, which WebGL 2 does
+    // only with this extension (asking for it turns it on).
+    if (!EM_ASM_INT({ return GLctx.getExtension("EXT_color_buffer_float") ? 1 : 0; }))
+        return "The function tests cannot run in this browser: its WebGL 2 has no EXT_color_buffer_float, and the "
+               "tests read their results from float images. The lab itself runs here; run the tests with "
+               "./texmap grade, or in a browser that has it (Chromium's and Firefox's do).\n";
     texmap::GradeOptions options;
     options.labs = {lab};
     options.kind = "function";

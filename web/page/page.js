@@ -106,6 +106,7 @@ function showCompile(error) {
   editor.markErrors(page.errors.filter((e) => e.path === page.current).map((e) => e.line));
   if (test === "compile-error") testCompiled(error);
   if (test === "functions") testFunctions();
+  if (test === "no-float") testNoFloat();
 }
 
 function download(name, blob) {

@@ -1,6 +1,7 @@
 // What the web test (web/tests/web_test.cpp) asks of the page, with
-// ?test=render, ?test=compile-error, ?test=functions, or ?test=bench (the
-// benchmark, web/tests/bench.py); inert otherwise. The test's server
+// ?test=render, ?test=compile-error, ?test=functions, ?test=no-float (a
+// browser without float render targets), or ?test=bench (the benchmark,
+// web/tests/bench.py); inert otherwise. The test's server
 // (web/site.py serve --test) answers /test/: it hands over the solutions,
 // which a page never has of its own, and takes the results.
 "use strict";
@@ -10,6 +11,23 @@ async function testReport(name, body) {
 }
 
 let testSubmissions = null;
+
+// A browser whose WebGL 2 lacks EXT_color_buffer_float: the extension is
+// never handed out, so it is never turned on.
+if (test === "no-float") {
+  const get = WebGL2RenderingContext.prototype.getExtension;
+  WebGL2RenderingContext.prototype.getExtension = function (name) {
+    return name === "EXT_color_buffer_float" ? null : get.call(this, name);
+  };
+}
+
+// Run tests there: what the page says in place of the results.
+let testAsked = false;
+function testNoFloat() {
+  if (testAsked) return;
+  testAsked = true;
+  runTests(page.lab.id, (text) => testReport("done", JSON.stringify({ ok: true, text })));
+}
 
 // The solutions, into the page's file system, before the program starts;
 // or the submissions the function tests are to run on, fetched.

@@ -300,6 +300,21 @@ TEST(Web, ThePageWorksFromTheKeyboard) {
     EXPECT_EQ(k["focus_after_close"], "run-tests");
 }
 
+// A browser whose WebGL 2 cannot draw into float images (no
+// EXT_color_buffer_float): the lab runs, and Run tests says why it cannot,
+// and what to do, in place of results.
+TEST(Web, WithoutFloatTargetsRunTestsSaysWhyInPlaceOfResults) {
+    buildSite();
+    Server server;
+    ASSERT_FALSE(server.url.empty());
+    nlohmann::json done = server.load("test=no-float&lab=01-filters");
+    ASSERT_TRUE(done.value("ok", false)) << done.dump();
+    const std::string text = done["text"];
+    EXPECT_NE(text.find("EXT_color_buffer_float"), std::string::npos) << text;
+    EXPECT_NE(text.find("./texmap grade"), std::string::npos) << text;
+    EXPECT_EQ(text.find("function:"), std::string::npos) << "no results where none could be made:\n" << text;
+}
+
 // What the site holds is what a student copy holds: each file packed (its
 // list is in texmap-data.js, its bytes in texmap.data) is a lab file equal
 // to labs/, a visible golden, a public plan without any hidden test, the
