@@ -70,7 +70,10 @@ class WorkerPipe {
     std::string stop(bool* outOfTime = nullptr) {
         if (outOfTime) *outOfTime = false;
         if (pid_ == 0) close(fd_);  // a worker run in this process (startWorker): nothing to wait for
-        if (pid_ <= 0) return pid_ = -1, "";
+        if (pid_ <= 0) {
+            pid_ = -1;
+            return "";
+        }
         int status = 0;
         // A worker that just wrote its last line may still be exiting: give it a moment.
         pid_t done = 0;

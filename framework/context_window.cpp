@@ -67,10 +67,11 @@ class HiddenWindowContext final : public HeadlessContext {
 
 #ifdef __EMSCRIPTEN__
 // A page has one canvas and so one context: while the runner's window holds
-// it, headless work (the page's function tests) borrows it. The borrower
-// gets the state a context of its own would start with (a sampler object
-// the runner left on a unit would override the probe's input texture), and
-// the runner gets its own state back after.
+// it, headless work (the page's function tests) borrows it. Each side
+// assumes the state it would have alone: the grader a new context's (no
+// sampler object on a unit, no blending, the default pixel store), the
+// runner what it left. So the borrower starts from the first, and the
+// runner gets the second back.
 class BorrowedContext final : public HeadlessContext {
   public:
     explicit BorrowedContext(GLFWwindow* window) : window_(window) {

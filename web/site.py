@@ -127,9 +127,8 @@ def serve(directory, port, results=None, solutions=None, submissions=None):
                     listed += [os.path.relpath(os.path.join(folder, n), solutions) for n in files]
                 return self.send_text(200, json.dumps(sorted(listed)))
             if results and submissions and (path == "/test/submissions.json" or path.startswith("/test/submissions/")):
-                rel = os.path.normpath(path[len("/test/submissions"):].lstrip("/") or "submissions.json")
-                if path == "/test/submissions.json":
-                    rel = "submissions.json"
+                rel = ("submissions.json" if path == "/test/submissions.json"
+                       else os.path.normpath(path[len("/test/submissions/"):]))
                 target = os.path.join(submissions, rel)
                 if not rel.startswith("..") and os.path.isfile(target):
                     with open(target) as f:

@@ -8,5 +8,7 @@ target_compile_options(web_test PRIVATE ${TEXMAP_WARNINGS})
 target_link_libraries(web_test PRIVATE texmap_autograder texmap_suites texmap_labs texmap_source_dir
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # One chromium at a time: each loads the whole site, and two cores are shared.
-gtest_discover_tests(web_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600 COST 60 LABELS "web+slow+gl"
+# The first test builds the site: from nothing (no ccache) 3 minutes on an
+# idle two-core machine, more beside the rest of the suite.
+gtest_discover_tests(web_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200 COST 60 LABELS "web+slow+gl"
   RESOURCE_LOCK chromium)
