@@ -197,7 +197,8 @@ function runTests(lab, done) {
   status("Running " + lab + "'s function tests…");
   $("run-tests").disabled = true;
   setTimeout(() => {
-    const text = Module.ccall("texmap_test", "string", ["string", "string"], [lab, "/tests.json"]);
+    // The results as JSON too, for the web test only (testing.js reads them).
+    const text = Module.ccall("texmap_test", "string", ["string", "string"], [lab, test ? "/tests.json" : ""]);
     $("run-tests").disabled = false;
     status(`${page.lab.id}: ${page.lab.title}`);
     $("tests-text").textContent = text;

@@ -117,7 +117,7 @@ class Page:
         return False
 
     def key(self, key, code=None, text=None, modifiers=0):
-        codes = {"Tab": 9, "Enter": 13, "Escape": 27, "ArrowRight": 39, "ArrowLeft": 37, "s": 83, "c": 67}
+        codes = {"Tab": 9, "Enter": 13, "Escape": 27, "ArrowRight": 39, "ArrowLeft": 37}
         code = code or (key if len(key) > 1 else "Key" + key.upper())
         vk = codes.get(key, ord(key.upper()) if len(key) == 1 else 0)
         down = {"type": "keyDown", "key": key, "code": code, "windowsVirtualKeyCode": vk, "modifiers": modifiers}
@@ -200,19 +200,17 @@ def shots(url, out):
     """Each lab's page at 1280x720, and lab 1's tests."""
     page = Page()
     try:
-        labs = None
         for lab in ("01-filters", "02-faces", "03-mirror", "04-diamond"):
-            ok = loaded(page, url + "index.html?lab=" + lab)
+            if not loaded(page, url + "index.html?lab=" + lab):
+                sys.exit(f"cdp: {lab}'s page did not load")
             time.sleep(1)
             page.screenshot(os.path.join(out, f"page-{lab}.png"))
             if lab == "01-filters":
-                labs = ok
                 page.js("runTests(page.lab.id)")
                 page.wait("document.getElementById('tests').open", 60)
                 page.screenshot(os.path.join(out, "page-01-filters-tests.png"))
     finally:
         page.close()
-    return labs
 
 
 def main():
